@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(tide VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: every timing in the README is a Release build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TIDE_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(TIDE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Dependencies: Debian packages only (see README "Dependencies").
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(grids)
+add_subdirectory(transfer)
+add_subdirectory(solvers)
+add_subdirectory(apps)
+
+if(TIDE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

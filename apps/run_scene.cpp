@@ -1,0 +1,134 @@
+#include "apps/run_scene.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+
+#include "apps/output_files.h"
+#include "apps/simulation.h"
+#include "core/error.h"
+#include "core/parallel.h"
+#include "core/timer.h"
+
+namespace tide {
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& stats_columns() {
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c{"frame",          "time",
+                               "substeps",       "particles",
+                               "wall_ms",        "pressure_iterations",
+                               "pressure_residual", "divergence_max",
+                               "max_speed",      "kinetic_energy",
+                               "fluid_volume",   "potential_energy",
+                               "pressure_converged", "pressure_unknowns",
+                               "pressure_setup_ms", "pressure_solve_ms",
+                               "viscosity_iterations", "viscosity_residual",
+                               "viscosity_converged"};
+    for (std::string_view stage : kStageNames) c.push_back("ms_" + std::string(stage));
+    return c;
+  }();
+  return columns;
+}
+
+namespace {
+
+std::vector<double> stats_row(const FrameReport& r, const StateMeasures& m, std::size_t particles) {
+  std::vector<double> row{static_cast<double>(r.frame),
+                          r.time,
+                          static_cast<double>(r.substeps),
+                          static_cast<double>(particles),
+                          r.wall_ms,
+                          static_cast<double>(r.pressure_iterations),
+                          r.pressure_residual,
+                          r.divergence_max,
+                          m.max_speed,
+                          m.kinetic_energy,
+                          m.fluid_volume,
+                          m.potential_energy,
+                          r.pressure_converged ? 1.0 : 0.0,
+                          static_cast<double>(r.pressure_unknowns),
+                          r.pressure_setup_ms,
+                          r.pressure_solve_ms,
+                          static_cast<double>(r.viscosity_iterations),
+                          r.viscosity_residual,
+                          r.viscosity_converged ? 1.0 : 0.0};
+  for (double ms : r.stage_ms) row.push_back(ms);
+  return row;
+}
+
+std::string frame_name(int frame, const char* extension) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%05d.%s", frame, extension);
+  return name;
+}
+
+}  // namespace
+
+RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::ostream& log) {
+  ThreadLimit threads(config.threads);
+  Simulation sim(config);
+  const fs::path dir = config.output.dir;
+  const ParticleFormat format = config.output.particle_format;
+  try {
+    fs::create_directories(dir);
+    if (format != ParticleFormat::kNone) fs::create_directories(dir / "particles");
+    write_file_atomically(dir / "scene.yaml", resolved_scene_yaml(config));
+  } catch (const std::exception& e) {
+    throw InputError("output.dir: cannot write to '" + dir.string() + "': " + e.what());
+  }
+  auto write_particles = [&](int frame) {
+    if (format == ParticleFormat::kNone || frame % config.output.every != 0) return;
+    const Particles& p = sim.state().particles;
+    if (format == ParticleFormat::kVtp)
+      write_file_atomically(dir / "particles" / frame_name(frame, "vtp"), particles_vtp(p));
+    else
+      write_file_atomically(dir / "particles" / frame_name(frame, "csv"), particles_csv(p));
+  };
+
+  StatsTable stats(stats_columns());
+  RunSummary summary;
+  summary.particles = sim.state().particles.size();
+  stats.add_row(stats_row(FrameReport{}, sim.measure(), summary.particles));
+  write_file_atomically(dir / "stats.csv", stats.csv());
+  write_particles(0);
+
+  const bool tty = ::isatty(STDERR_FILENO) == 1;
+  const int frames = config.time.frames;
+  const int plain_every = std::max(1, frames / 10);
+  Stopwatch wall;
+  for (int f = 1; f <= frames; ++f) {
+    const FrameReport report = sim.advance_frame();
+    for (const std::string& w : report.warnings) log << "tide: warning: " << w << "\n";
+    stats.add_row(stats_row(report, sim.measure(), sim.state().particles.size()));
+    write_file_atomically(dir / "stats.csv", stats.csv());
+    write_particles(f);
+    summary.frames = f;
+    summary.substeps += report.substeps;
+    for (int k = 0; k < static_cast<int>(Stage::kCount); ++k) summary.stage_ms[k] += report.stage_ms[k];
+    if (options.quiet) continue;
+    const double elapsed = wall.elapsed_ms() / 1000.0;
+    const double eta = elapsed / f * (frames - f);
+    char line[160];
+    std::snprintf(line, sizeof(line), "frame %d/%d  t = %.3f s  substeps %d  wall %.1f s  ETA %.1f s",
+                  f, frames, report.time, report.substeps, elapsed, eta);
+    if (tty)
+      log << "\r" << line << "\033[K" << (f == frames ? "\n" : "") << std::flush;
+    else if (f % plain_every == 0 || f == frames)
+      log << line << "\n";
+  }
+  summary.wall_s = wall.elapsed_ms() / 1000.0;
+  if (!options.quiet) {
+    char line[200];
+    std::snprintf(line, sizeof(line),
+                  "done: %d frames, %ld substeps, %zu particles, %.2f s wall; output in %s\n",
+                  summary.frames, summary.substeps, summary.particles, summary.wall_s,
+                  dir.string().c_str());
+    log << line;
+  }
+  return summary;
+}
+
+}  // namespace tide

@@ -1,0 +1,33 @@
+#pragma once
+// `tide run`: a scene from its initial state through time.frames frames, writing the output
+// directory of contract.md (scene.yaml, stats.csv, particles/NNNNN.{vtp,csv}).
+
+#include <array>
+#include <iosfwd>
+
+#include "apps/scene_config.h"
+#include "solvers/flip_step.h"
+
+namespace tide {
+
+struct RunOptions {
+  bool quiet = false;
+};
+
+struct RunSummary {
+  int frames = 0;
+  long substeps = 0;
+  std::size_t particles = 0;
+  double wall_s = 0.0;
+  std::array<double, static_cast<int>(Stage::kCount)> stage_ms{};
+};
+
+// The stats.csv columns, in order (contract.md lists the first eleven; more may be added at the
+// end, never renamed).
+const std::vector<std::string>& stats_columns();
+
+// Throws InputError (bad scene, unwritable output), SimulationError (the run failed; frames
+// already written stay complete).
+RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::ostream& log);
+
+}  // namespace tide

@@ -1,0 +1,1076 @@
+#include "apps/scene_config.h"
+
+// The only translation unit of Tide that includes yaml-cpp (style.md section 8).
+//
+// One table of key specs (key_specs() below) drives everything: the parser walks the YAML tree
+// and looks each key up in it, the emitter writes the resolved config in its order, and the
+// schema text prints it. Defaults are never written here: a reader only overwrites a field of
+// the plain structs when its key is present, and the schema shows the default by running the
+// writer on a default-constructed SceneConfig.
+//
+// Every error is one tide::InputError of the form (contract.md)
+//   FILE:LINE:COL: KEY.PATH: what is wrong; expected WHAT
+// with LINE and COL 1-based from the YAML mark; a value that came from an override names
+// "--set KEY=VALUE" instead of FILE:LINE:COL.
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string_view>
+#include <utility>
+
+#include "core/error.h"
+#include "solvers/linear_solver_registry.h"
+
+namespace tide {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Small text helpers
+
+std::string join(const std::vector<std::string>& items, std::string_view sep = ", ") {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += sep;
+    out += items[i];
+  }
+  return out;
+}
+
+std::vector<std::string> to_strings(const std::vector<std::string_view>& views) {
+  return std::vector<std::string>(views.begin(), views.end());
+}
+
+std::string_view trim(std::string_view s) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+// Optimal-string-alignment distance (Levenshtein plus adjacent transpositions).
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[n][m];
+}
+
+// "unknown key; did you mean 'x'?" when a valid key is within edit distance 2, else the list.
+std::string unknown_key_message(std::string_view key, const std::vector<std::string>& valid) {
+  std::size_t best = 3;
+  std::string suggestion;
+  for (const std::string& v : valid) {
+    const std::size_t d = edit_distance(key, v);
+    if (d < best) {
+      best = d;
+      suggestion = v;
+    }
+  }
+  if (!suggestion.empty()) return "unknown key; did you mean '" + suggestion + "'?";
+  return "unknown key; expected one of: " + join(valid);
+}
+
+// Shortest text that parses back to exactly `v` (std::to_chars), always recognisable as a
+// floating-point number ("2.0", not "2"); infinities as YAML's .inf.
+std::string format_double(double v) {
+  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  if (std::isnan(v)) return ".nan";
+  std::array<char, 64> buf{};
+  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  std::string s(buf.data(), res.ptr);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string format_vec2(const Vec2& v) {
+  return "[" + format_double(v.x()) + ", " + format_double(v.y()) + "]";
+}
+
+std::string format_string(const std::string& s) {
+  YAML::Emitter out;
+  out << s;
+  return out.c_str();
+}
+
+// A size s with origin + s == max exactly, so that origin/size round-trip the box's max.
+double exact_extent(double origin, double max) {
+  double s = max - origin;
+  if (origin + s == max) return s;
+  for (double candidate : {std::nextafter(s, -INFINITY), std::nextafter(s, INFINITY)})
+    if (origin + candidate == max) return candidate;
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Locations and errors
+
+// Where the values came from: the file name and the overrides applied to the tree.
+struct Sources {
+  std::string file;
+  // (dotted key path, "--set KEY=VALUE"), in the order applied; a later override of a path
+  // replaces every earlier one at or below it.
+  std::vector<std::pair<std::string, std::string>> overrides;
+
+  // The override that produced `path` (the longest key path that is a prefix of it), if any.
+  const std::string* override_for(const std::string& path) const {
+    const std::string* found = nullptr;
+    std::size_t found_len = 0;
+    for (const auto& [key, text] : overrides) {
+      const bool prefix =
+          path.compare(0, key.size(), key) == 0 &&
+          (path.size() == key.size() || path[key.size()] == '.' || path[key.size()] == '[');
+      if (prefix && key.size() >= found_len) {
+        found = &text;
+        found_len = key.size();
+      }
+    }
+    return found;
+  }
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& path,
+                         const std::string& message) const {
+    std::string where;
+    if (const std::string* text = override_for(path)) {
+      where = *text;
+    } else if (!mark.is_null() && mark.line >= 0) {
+      where = file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+    } else {
+      where = file;
+    }
+    throw InputError(where + ": " + (path.empty() ? "" : path + ": ") + message);
+  }
+};
+
+// A value in the tree with the key path that reached it.
+struct Field {
+  YAML::Node node;
+  YAML::Mark key_mark;  // the key's mark (null values have no useful mark of their own)
+  std::string path;
+  const Sources* sources = nullptr;
+
+  YAML::Mark mark() const {
+    if (!node.IsDefined() || node.IsNull() || node.Mark().is_null()) return key_mark;
+    return node.Mark();
+  }
+  [[noreturn]] void fail(const std::string& what, const std::string& expected) const {
+    sources->fail(mark(), path, what + "; expected " + expected);
+  }
+  [[noreturn]] void fail(const std::string& message) const { sources->fail(mark(), path, message); }
+  Field child(const YAML::Node& value, const YAML::Mark& at, const std::string& name) const {
+    return Field{value, at, path + "." + name, sources};
+  }
+  Field element(std::size_t i) const {
+    return Field{node[i], mark(), path + "[" + std::to_string(i) + "]", sources};
+  }
+};
+
+// What a node is, for "got ..." in messages.
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list of " + std::to_string(node.size()) + " item(s)";
+  return "a map";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scalar readers (strict: YAML 1.2 core schema numbers, no quoted strings for numbers)
+
+bool is_plain_or_numeric(const YAML::Node& node) {
+  const std::string& tag = node.Tag();
+  return tag == "?" || tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:int";
+}
+
+// A YAML 1.2 decimal number: [-+]? ( digits [. digits*] | . digits ) ([eE] [-+]? digits)?
+bool is_decimal_number(std::string_view s) {
+  std::size_t i = 0;
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  std::size_t digits = 0;
+  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    std::size_t exp_digits = 0;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++exp_digits;
+    if (exp_digits == 0) return false;
+  }
+  return i == s.size();
+}
+
+bool is_integer_text(std::string_view s) {
+  std::size_t i = 0;
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  if (i == s.size()) return false;
+  for (; i < s.size(); ++i)
+    if (!std::isdigit(static_cast<unsigned char>(s[i]))) return false;
+  return true;
+}
+
+std::optional<double> parse_double(std::string_view s) {
+  s = trim(s);
+  if (s == ".inf" || s == ".Inf" || s == ".INF" || s == "+.inf" || s == "+.Inf" || s == "+.INF")
+    return std::numeric_limits<double>::infinity();
+  if (s == "-.inf" || s == "-.Inf" || s == "-.INF") return -std::numeric_limits<double>::infinity();
+  if (!is_decimal_number(s)) return std::nullopt;
+  if (s.front() == '+') s.remove_prefix(1);
+  double v = 0.0;
+  const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (res.ec != std::errc() || res.ptr != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+// A finite number; `allow_inf` also accepts .inf (not -.inf: no key wants it).
+double read_number(const Field& f, bool allow_inf = false) {
+  if (!f.node.IsScalar() || !is_plain_or_numeric(f.node))
+    f.fail("got " + describe(f.node), "a number");
+  const std::optional<double> v = parse_double(f.node.Scalar());
+  if (!v) f.fail("got " + describe(f.node), "a number");
+  if (std::isinf(*v) && !(allow_inf && *v > 0))
+    f.fail("got " + describe(f.node) + " (out of range)",
+           allow_inf ? "a finite number or .inf" : "a finite number");
+  return *v;
+}
+
+std::int64_t read_integer(const Field& f, std::int64_t lo, std::int64_t hi,
+                          const std::string& expected) {
+  if (!f.node.IsScalar() || !is_plain_or_numeric(f.node) || !is_integer_text(trim(f.node.Scalar())))
+    f.fail("got " + describe(f.node), "an integer");
+  std::string_view s = trim(f.node.Scalar());
+  if (s.front() == '+') s.remove_prefix(1);
+  std::int64_t v = 0;
+  const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (res.ec != std::errc() || v < lo || v > hi)
+    f.fail("got " + describe(f.node) + " (out of range)", expected);
+  return v;
+}
+
+int read_int(const Field& f, int lo, const std::string& expected) {
+  return static_cast<int>(read_integer(f, lo, std::numeric_limits<int>::max(), expected));
+}
+
+std::string read_string(const Field& f) {
+  if (!f.node.IsScalar() || f.node.Scalar().empty()) f.fail("got " + describe(f.node), "a string");
+  return f.node.Scalar();
+}
+
+bool read_bool(const Field& f) {
+  if (f.node.IsScalar() && f.node.Tag() != "!") {
+    const std::string& s = f.node.Scalar();
+    if (s == "true" || s == "True" || s == "TRUE") return true;
+    if (s == "false" || s == "False" || s == "FALSE") return false;
+  }
+  f.fail("got " + describe(f.node), "true or false");
+}
+
+// One of `names`; returns its index.
+std::size_t read_choice(const Field& f, const std::vector<std::string>& names) {
+  if (f.node.IsScalar()) {
+    const auto it = std::find(names.begin(), names.end(), f.node.Scalar());
+    if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
+  }
+  f.fail("got " + describe(f.node), "one of: " + join(names));
+}
+
+Vec2 read_vec2(const Field& f) {
+  if (!f.node.IsSequence() || f.node.size() != 2)
+    f.fail("got " + describe(f.node), "a list of 2 numbers");
+  return Vec2(read_number(f.element(0)), read_number(f.element(1)));
+}
+
+double read_checked(const Field& f, bool ok_if(double), const std::string& expected,
+                    bool allow_inf = false) {
+  const double v = read_number(f, allow_inf);
+  if (!ok_if(v)) f.fail("got " + describe(f.node) + " (out of range)", expected);
+  return v;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shapes
+
+const std::vector<std::string>& shape_kind_names() {
+  static const std::vector<std::string> names{"box",   "circle",       "polygon",
+                                              "union", "intersection", "difference"};
+  return names;
+}
+
+std::string_view shape_kind_name(Shape::Kind kind) {
+  switch (kind) {
+    case Shape::Kind::kBox:
+      return "box";
+    case Shape::Kind::kCircle:
+      return "circle";
+    case Shape::Kind::kPolygon:
+      return "polygon";
+    case Shape::Kind::kUnion:
+      return "union";
+    case Shape::Kind::kIntersection:
+      return "intersection";
+    case Shape::Kind::kDifference:
+      return "difference";
+  }
+  return "box";
+}
+
+// The keys of a map as Fields, rejecting non-scalar, duplicate and unknown keys.
+std::map<std::string, Field> read_map_keys(const Field& f, const std::vector<std::string>& valid,
+                                           const std::string& expected_map) {
+  if (!f.node.IsMap()) f.fail("got " + describe(f.node), expected_map);
+  std::map<std::string, Field> out;
+  for (auto it = f.node.begin(); it != f.node.end(); ++it) {
+    if (!it->first.IsScalar()) f.fail("got a non-scalar key", "key names");
+    const std::string key = it->first.Scalar();
+    Field child = f.child(it->second, it->first.Mark(), key);
+    if (std::find(valid.begin(), valid.end(), key) == valid.end()) {
+      child.node = it->first;
+      child.fail(unknown_key_message(key, valid));
+    }
+    if (out.count(key) != 0) {
+      child.node = it->first;
+      child.fail("duplicate key", "each key once");
+    }
+    out.emplace(key, child);
+  }
+  return out;
+}
+
+const Field& required(const std::map<std::string, Field>& keys, const Field& parent,
+                      const std::string& key, const std::string& expected) {
+  const auto it = keys.find(key);
+  if (it == keys.end()) parent.fail("missing key '" + key + "'", expected);
+  return it->second;
+}
+
+Shape read_shape_entry(const Field& f, bool is_region, std::optional<Vec2>* velocity);
+
+// Calls a Shape factory; its own checks (e.g. a self-intersecting polygon) throw InputError with
+// no location, which is added here.
+template <class Factory>
+Shape make_shape(const Field& f, Factory&& factory) {
+  try {
+    return factory();
+  } catch (const InputError& e) {
+    f.fail(std::string("bad shape: ") + e.what());
+  }
+}
+
+Shape read_shape_body(const std::string& kind, const Field& f) {
+  if (kind == "box") {
+    const std::string expected = "a map {min: [x, y], max: [x, y]}";
+    const auto keys = read_map_keys(f, {"min", "max"}, expected);
+    const Vec2 min = read_vec2(required(keys, f, "min", expected));
+    const Vec2 max = read_vec2(required(keys, f, "max", expected));
+    if (!(min.x() < max.x() && min.y() < max.y()))
+      f.fail("min " + format_vec2(min) + " is not below max " + format_vec2(max),
+             "min < max in both x and y");
+    return make_shape(f, [&] { return Shape::box(min, max); });
+  }
+  if (kind == "circle") {
+    const std::string expected = "a map {center: [x, y], radius: r}";
+    const auto keys = read_map_keys(f, {"center", "radius"}, expected);
+    const Vec2 center = read_vec2(required(keys, f, "center", expected));
+    const Field& r = required(keys, f, "radius", expected);
+    const double radius = read_checked(
+        r, [](double v) { return v > 0.0; }, "a radius > 0 [m]");
+    return make_shape(f, [&] { return Shape::circle(center, radius); });
+  }
+  if (kind == "polygon") {
+    const std::string expected = "a map {vertices: [[x, y], [x, y], [x, y], ...]}";
+    const auto keys = read_map_keys(f, {"vertices"}, expected);
+    const Field& vf = required(keys, f, "vertices", expected);
+    if (!vf.node.IsSequence() || vf.node.size() < 3)
+      vf.fail("got " + describe(vf.node), "a list of at least 3 vertices [x, y]");
+    std::vector<Vec2> vertices;
+    for (std::size_t i = 0; i < vf.node.size(); ++i) vertices.push_back(read_vec2(vf.element(i)));
+    return make_shape(f, [&] { return Shape::polygon(std::move(vertices)); });
+  }
+  // Combinations: a list of shape entries.
+  const std::size_t min_parts = kind == "difference" ? 2 : 1;
+  const std::string expected = "a list of at least " + std::to_string(min_parts) + " shape(s)" +
+                               (kind == "difference" ? " (the first minus the rest)" : "");
+  if (!f.node.IsSequence() || f.node.size() < min_parts)
+    f.fail("got " + describe(f.node), expected);
+  std::vector<Shape> parts;
+  for (std::size_t i = 0; i < f.node.size(); ++i)
+    parts.push_back(read_shape_entry(f.element(i), false, nullptr));
+  return make_shape(f, [&] {
+    if (kind == "union") return Shape::union_of(std::move(parts));
+    if (kind == "intersection") return Shape::intersection_of(std::move(parts));
+    return Shape::difference_of(std::move(parts));
+  });
+}
+
+// A list entry: a map with exactly one shape key, plus `invert` and (regions only) `velocity`.
+Shape read_shape_entry(const Field& f, bool is_region, std::optional<Vec2>* velocity) {
+  const std::vector<std::string>& kinds = shape_kind_names();
+  const std::string expected =
+      "a map with exactly one shape key (" + join(kinds) + ")" +
+      (is_region ? " and optional invert, velocity" : " and optional invert");
+  if (!f.node.IsMap()) f.fail("got " + describe(f.node), expected);
+
+  std::vector<std::string> valid = kinds;
+  valid.push_back("invert");
+  if (is_region) valid.push_back("velocity");
+  std::optional<Field> shape_field;
+  std::string shape_kind;
+  bool invert = false;
+  std::set<std::string> seen;
+  for (auto it = f.node.begin(); it != f.node.end(); ++it) {
+    if (!it->first.IsScalar()) f.fail("got a non-scalar key", expected);
+    const std::string key = it->first.Scalar();
+    const Field child = f.child(it->second, it->first.Mark(), key);
+    const Field key_field{it->first, it->first.Mark(), child.path, f.sources};
+    if (!seen.insert(key).second) key_field.fail("duplicate key", "each key once");
+    if (std::find(kinds.begin(), kinds.end(), key) != kinds.end()) {
+      if (shape_field)
+        key_field.fail("a second shape key '" + key + "' beside '" + shape_kind + "'",
+                       "exactly one shape key per entry (combine shapes with union, "
+                       "intersection or difference)");
+      shape_field = child;
+      shape_kind = key;
+    } else if (key == "invert") {
+      invert = read_bool(child);
+    } else if (key == "velocity" && is_region) {
+      *velocity = read_vec2(child);
+    } else if (key == "velocity") {
+      key_field.fail("unknown key (colliders are static; velocity is only for fluid_regions)",
+                     "one of: " + join(valid));
+    } else {
+      key_field.fail(unknown_key_message(key, valid));
+    }
+  }
+  if (!shape_field) f.fail("no shape key", expected);
+  const Shape shape = read_shape_body(shape_kind, *shape_field);
+  return invert ? shape.inverted() : shape;
+}
+
+std::string shape_yaml(const Shape& shape) {
+  std::string body;
+  switch (shape.kind()) {
+    case Shape::Kind::kBox:
+      body =
+          "{min: " + format_vec2(shape.box_min()) + ", max: " + format_vec2(shape.box_max()) + "}";
+      break;
+    case Shape::Kind::kCircle:
+      body = "{center: " + format_vec2(shape.center()) +
+             ", radius: " + format_double(shape.radius()) + "}";
+      break;
+    case Shape::Kind::kPolygon: {
+      std::vector<std::string> v;
+      for (const Vec2& p : shape.vertices()) v.push_back(format_vec2(p));
+      body = "{vertices: [" + join(v) + "]}";
+      break;
+    }
+    default: {
+      std::vector<std::string> parts;
+      for (const Shape& p : shape.parts()) parts.push_back(shape_yaml(p));
+      body = "[" + join(parts) + "]";
+    }
+  }
+  return "{" + std::string(shape_kind_name(shape.kind())) + ": " + body +
+         (shape.is_inverted() ? ", invert: true" : "") + "}";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The key table
+
+// What readers remember for checks that span keys (run after the whole tree is read).
+struct ReadState {
+  std::optional<Vec2> origin, size;
+  std::optional<Field> transfer, flip_ratio;
+  std::vector<Field> region_fields;  // fluid_regions[i], parallel to config.fluid_regions
+};
+
+struct KeySpec {
+  std::string path;  // dotted
+  std::string type;  // with its range, e.g. "number > 0"
+  std::string unit;  // "-" when dimensionless
+  std::string doc;
+  std::function<void(const Field&, SceneConfig&, ReadState&)> read;
+  std::function<std::string(const SceneConfig&)> write;  // YAML text; a block list starts "\n"
+};
+
+const std::vector<std::string> kTransferNames{"pic", "flip"};
+const std::vector<std::string> kPolicyNames{"warn", "fail"};
+const std::vector<std::string> kSeedingNames{"jittered", "lattice"};
+const std::vector<std::string> kFormatNames{"vtp", "csv", "none"};
+
+std::vector<std::string> grid_names() { return to_strings(grid_type_names()); }
+std::vector<std::string> solver_names() { return to_strings(linear_solver_names()); }
+
+bool positive(double v) { return v > 0.0; }
+bool non_negative(double v) { return v >= 0.0; }
+
+void add_solver_keys(std::vector<KeySpec>& specs, const std::string& prefix,
+                     LinearSolverConfig StepParams::*member, const std::string& stage) {
+  specs.push_back(
+      {prefix + ".linear_solver", "one of: " + join(solver_names()), "-",
+       "Linear solver of the " + stage + " system (names from the solver registry).",
+       [member](const Field& f, SceneConfig& c, ReadState&) {
+         (c.step.*member).name = solver_names()[read_choice(f, solver_names())];
+       },
+       [member](const SceneConfig& c) { return format_string((c.step.*member).name); }});
+  specs.push_back(
+      {prefix + ".tolerance", "number in (0, 1)", "-",
+       "Stop when ||b - A x||_2 <= tolerance * ||b||_2 (relative residual).",
+       [member](const Field& f, SceneConfig& c, ReadState&) {
+         (c.step.*member).tolerance = read_checked(
+             f, [](double v) { return v > 0.0 && v < 1.0; }, "a number in (0, 1)");
+       },
+       [member](const SceneConfig& c) { return format_double((c.step.*member).tolerance); }});
+  specs.push_back(
+      {prefix + ".max_iterations", "integer >= 1", "-",
+       "Iteration limit of the " + stage + " solve.",
+       [member](const Field& f, SceneConfig& c, ReadState&) {
+         (c.step.*member).max_iterations = read_int(f, 1, "an integer >= 1");
+       },
+       [member](const SceneConfig& c) { return std::to_string((c.step.*member).max_iterations); }});
+  specs.push_back(
+      {prefix + ".on_nonconvergence", "one of: " + join(kPolicyNames), "-",
+       "When the " + stage +
+           " solve misses the tolerance: warn (stderr line, flag in stats.csv) or fail "
+           "(stop with exit status 3).",
+       [member](const Field& f, SceneConfig& c, ReadState&) {
+         (c.step.*member).on_nonconvergence = read_choice(f, kPolicyNames) == 0
+                                                  ? NonConvergencePolicy::kWarn
+                                                  : NonConvergencePolicy::kFail;
+       },
+       [member](const SceneConfig& c) {
+         return kPolicyNames[(c.step.*member).on_nonconvergence == NonConvergencePolicy::kWarn ? 0
+                                                                                               : 1];
+       }});
+}
+
+std::vector<KeySpec> build_key_specs() {
+  std::vector<KeySpec> s;
+  // domain
+  s.push_back({"domain.size", "[number > 0, number > 0]", "m",
+               "Width and height of the simulation box (origin .. origin + size).",
+               [](const Field& f, SceneConfig&, ReadState& st) {
+                 const Vec2 v = read_vec2(f);
+                 for (int i = 0; i < 2; ++i)
+                   if (!(v[i] > 0.0))
+                     f.element(static_cast<std::size_t>(i))
+                         .fail("got " + format_double(v[i]) + " (out of range)", "a size > 0 [m]");
+                 st.size = v;
+               },
+               [](const SceneConfig& c) {
+                 const Box2& d = c.grid.domain;
+                 return format_vec2(
+                     Vec2(exact_extent(d.min.x(), d.max.x()), exact_extent(d.min.y(), d.max.y())));
+               }});
+  s.push_back({"domain.origin", "[number, number]", "m", "Lower-left corner of the simulation box.",
+               [](const Field& f, SceneConfig&, ReadState& st) { st.origin = read_vec2(f); },
+               [](const SceneConfig& c) { return format_vec2(c.grid.domain.min); }});
+  s.push_back({"domain.resolution", "[integer >= 1, integer >= 1]", "cells",
+               "Cells along x and y (the finest level on a quadtree).",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 if (!f.node.IsSequence() || f.node.size() != 2)
+                   f.fail("got " + describe(f.node), "a list of 2 integers");
+                 for (std::size_t i = 0; i < 2; ++i)
+                   c.grid.resolution[i] = static_cast<Index>(
+                       read_integer(f.element(i), 1, std::numeric_limits<Index>::max(),
+                                    "an integer >= 1 (cells)"));
+               },
+               [](const SceneConfig& c) {
+                 return "[" + std::to_string(c.grid.resolution[0]) + ", " +
+                        std::to_string(c.grid.resolution[1]) + "]";
+               }});
+  s.push_back({"domain.grid", "one of: " + join(grid_names()), "-",
+               "Grid type (names from the grid registry).",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.grid.type = grid_names()[read_choice(f, grid_names())];
+               },
+               [](const SceneConfig& c) { return format_string(c.grid.type); }});
+  // gravity
+  s.push_back({"gravity", "[number, number]", "m/s^2", "Body acceleration.",
+               [](const Field& f, SceneConfig& c, ReadState&) { c.step.gravity = read_vec2(f); },
+               [](const SceneConfig& c) { return format_vec2(c.step.gravity); }});
+  // fluid
+  s.push_back({"fluid.density", "number > 0", "kg/m^3", "Density of the liquid.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.step.density = read_checked(f, positive, "a density > 0 [kg/m^3]");
+               },
+               [](const SceneConfig& c) { return format_double(c.step.density); }});
+  s.push_back({"fluid.viscosity", "number >= 0", "Pa*s",
+               "Dynamic viscosity mu; 0 skips the viscosity stage.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.step.viscosity = read_checked(f, non_negative, "a viscosity >= 0 [Pa*s]");
+               },
+               [](const SceneConfig& c) { return format_double(c.step.viscosity); }});
+  // time
+  s.push_back({"time.fps", "number > 0", "1/s", "Output frames per simulated second.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.time.fps = read_checked(f, positive, "a frame rate > 0 [1/s]");
+               },
+               [](const SceneConfig& c) { return format_double(c.time.fps); }});
+  s.push_back({"time.frames", "integer >= 0", "frames", "Frames simulated after the initial one.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.time.frames = read_int(f, 0, "an integer >= 0");
+               },
+               [](const SceneConfig& c) { return std::to_string(c.time.frames); }});
+  s.push_back({"time.cfl", "number > 0", "cells",
+               "Largest distance a particle travels per substep.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.time.cfl = read_checked(f, positive, "a number > 0 (cells per substep)");
+               },
+               [](const SceneConfig& c) { return format_double(c.time.cfl); }});
+  s.push_back({"time.max_substeps", "integer >= 1", "-",
+               "Substeps allowed per frame; needing more is a simulation failure.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.time.max_substeps = read_int(f, 1, "an integer >= 1");
+               },
+               [](const SceneConfig& c) { return std::to_string(c.time.max_substeps); }});
+  // method
+  s.push_back({"method.transfer", "one of: " + join(kTransferNames), "-",
+               "Particle/grid transfer: pic (flip_ratio 0) or flip (blended with PIC by "
+               "flip_ratio).",
+               [](const Field& f, SceneConfig& c, ReadState& st) {
+                 c.step.transfer = read_choice(f, kTransferNames) == 0 ? TransferScheme::kPic
+                                                                       : TransferScheme::kFlip;
+                 st.transfer = f;
+               },
+               [](const SceneConfig& c) {
+                 return kTransferNames[c.step.transfer == TransferScheme::kPic ? 0 : 1];
+               }});
+  s.push_back({"method.flip_ratio", "number in [0, 1]", "-",
+               "FLIP share of the grid-to-particle update: 0 = PIC, 1 = pure FLIP. Must be 0 "
+               "(or absent) with transfer: pic.",
+               [](const Field& f, SceneConfig& c, ReadState& st) {
+                 c.step.flip_ratio = read_checked(
+                     f, [](double v) { return v >= 0.0 && v <= 1.0; }, "a number in [0, 1]");
+                 st.flip_ratio = f;
+               },
+               [](const SceneConfig& c) { return format_double(c.step.flip_ratio); }});
+  // solver
+  add_solver_keys(s, "solver.pressure", &StepParams::pressure_solver, "pressure");
+  s.push_back({"solver.pressure.min_surface_fraction", "number in (0, 1]", "-",
+               "Smallest ghost-fluid fraction theta at the free surface (clamps 1/theta).",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.step.min_surface_fraction = read_checked(
+                     f, [](double v) { return v > 0.0 && v <= 1.0; }, "a number in (0, 1]");
+               },
+               [](const SceneConfig& c) { return format_double(c.step.min_surface_fraction); }});
+  add_solver_keys(s, "solver.viscosity", &StepParams::viscosity_solver, "viscosity");
+  s.push_back({"solver.extrapolation.layers", "integer >= 0", "faces",
+               "Layers of faces the velocity is extrapolated into air; 0 = ceil(cfl) + 2.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.step.extrapolation_layers = read_int(f, 0, "an integer >= 0");
+               },
+               [](const SceneConfig& c) { return std::to_string(c.step.extrapolation_layers); }});
+  // boundary
+  s.push_back({"boundary.friction", "number >= 0 or .inf", "-",
+               "Friction coefficient lambda on walls and colliders: 0 = free slip, .inf = no "
+               "slip.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.step.friction =
+                     read_checked(f, non_negative, "a number >= 0 or .inf", /*allow_inf=*/true);
+               },
+               [](const SceneConfig& c) { return format_double(c.step.friction); }});
+  // particles
+  s.push_back({"particles.per_cell", "integer, a perfect square >= 1", "particles",
+               "Particles seeded per grid cell (1, 4, 9, 16, ...).",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 const int n = read_int(f, 1, "a positive perfect square (1, 4, 9, 16, ...)");
+                 const int root = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
+                 if (root * root != n)
+                   f.fail("got " + describe(f.node) + " (not a perfect square)",
+                          "a positive perfect square (1, 4, 9, 16, ...)");
+                 c.particles.per_cell = n;
+               },
+               [](const SceneConfig& c) { return std::to_string(c.particles.per_cell); }});
+  s.push_back({"particles.seed", "integer >= 0", "-",
+               "Random seed of the jitter; the same seed gives the same particles.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.particles.seed = static_cast<std::uint64_t>(read_integer(
+                     f, 0, std::numeric_limits<std::int64_t>::max(), "an integer >= 0"));
+               },
+               [](const SceneConfig& c) { return std::to_string(c.particles.seed); }});
+  s.push_back({"particles.seeding", "one of: " + join(kSeedingNames), "-",
+               "jittered: one particle at a random place in each stratum; lattice: at each "
+               "stratum's centre.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.particles.pattern = read_choice(f, kSeedingNames) == 0
+                                           ? SeedingPattern::kJittered
+                                           : SeedingPattern::kLattice;
+               },
+               [](const SceneConfig& c) {
+                 return kSeedingNames[c.particles.pattern == SeedingPattern::kJittered ? 0 : 1];
+               }});
+  // threads
+  s.push_back({"threads", "integer >= 0", "threads", "Worker threads; 0 = all cores.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.threads = read_int(f, 0, "an integer >= 0");
+               },
+               [](const SceneConfig& c) { return std::to_string(c.threads); }});
+  // shapes
+  s.push_back({"fluid_regions", "list of shapes (+ velocity)", "m, m/s",
+               "Regions filled with liquid at the start, each with an optional initial velocity "
+               "[u, v]; a bounded region must overlap the domain. Empty = no liquid.",
+               [](const Field& f, SceneConfig& c, ReadState& st) {
+                 c.fluid_regions.clear();
+                 st.region_fields.clear();
+                 if (f.node.IsNull()) return;
+                 if (!f.node.IsSequence()) f.fail("got " + describe(f.node), "a list of shapes");
+                 for (std::size_t i = 0; i < f.node.size(); ++i) {
+                   std::optional<Vec2> velocity;
+                   FluidRegion region{read_shape_entry(f.element(i), true, &velocity)};
+                   if (velocity) region.velocity = *velocity;  // else the struct default
+                   c.fluid_regions.push_back(std::move(region));
+                   st.region_fields.push_back(f.element(i));
+                 }
+               },
+               [](const SceneConfig& c) {
+                 if (c.fluid_regions.empty()) return std::string("[]");
+                 std::string out;
+                 for (const FluidRegion& r : c.fluid_regions) {
+                   std::string entry = shape_yaml(r.shape);
+                   entry.pop_back();  // reopen the entry's map to add the velocity
+                   out += "\n- " + entry + ", velocity: " + format_vec2(r.velocity) + "}";
+                 }
+                 return out;
+               }});
+  s.push_back({"colliders", "list of shapes", "m",
+               "Static solids besides the domain walls (invert: true makes a container).",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.colliders.clear();
+                 if (f.node.IsNull()) return;
+                 if (!f.node.IsSequence()) f.fail("got " + describe(f.node), "a list of shapes");
+                 for (std::size_t i = 0; i < f.node.size(); ++i)
+                   c.colliders.push_back(read_shape_entry(f.element(i), false, nullptr));
+               },
+               [](const SceneConfig& c) {
+                 if (c.colliders.empty()) return std::string("[]");
+                 std::string out;
+                 for (const Shape& shape : c.colliders) out += "\n- " + shape_yaml(shape);
+                 return out;
+               }});
+  // output
+  s.push_back({"output.dir", "string (path)", "-",
+               "Output directory; relative paths are relative to the working directory.",
+               [](const Field& f, SceneConfig& c, ReadState&) { c.output.dir = read_string(f); },
+               [](const SceneConfig& c) { return format_string(c.output.dir.string()); }});
+  s.push_back({"output.every", "integer >= 1", "frames",
+               "Write particles every N frames (stats.csv gets every frame).",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.output.every = read_int(f, 1, "an integer >= 1");
+               },
+               [](const SceneConfig& c) { return std::to_string(c.output.every); }});
+  s.push_back({"output.particle_format", "one of: " + join(kFormatNames), "-",
+               "Particle files: vtp (VTK PolyData), csv (x,y,u,v) or none.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 const std::size_t i = read_choice(f, kFormatNames);
+                 c.output.particle_format = i == 0   ? ParticleFormat::kVtp
+                                            : i == 1 ? ParticleFormat::kCsv
+                                                     : ParticleFormat::kNone;
+               },
+               [](const SceneConfig& c) {
+                 switch (c.output.particle_format) {
+                   case ParticleFormat::kVtp:
+                     return kFormatNames[0];
+                   case ParticleFormat::kCsv:
+                     return kFormatNames[1];
+                   case ParticleFormat::kNone:
+                     return kFormatNames[2];
+                 }
+                 return kFormatNames[0];
+               }});
+  return s;
+}
+
+const std::vector<KeySpec>& key_specs() {
+  static const std::vector<KeySpec> specs = build_key_specs();
+  return specs;
+}
+
+const KeySpec* find_spec(const std::string& path) {
+  for (const KeySpec& spec : key_specs())
+    if (spec.path == path) return &spec;
+  return nullptr;
+}
+
+// The key names valid directly under `prefix` ("" = top level), in table order.
+std::vector<std::string> child_keys(const std::string& prefix) {
+  std::vector<std::string> out;
+  const std::string start = prefix.empty() ? "" : prefix + ".";
+  for (const KeySpec& spec : key_specs()) {
+    if (spec.path.compare(0, start.size(), start) != 0 || spec.path.size() == start.size())
+      continue;
+    const std::string rest = spec.path.substr(start.size());
+    const std::string name = rest.substr(0, rest.find('.'));
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  }
+  return out;
+}
+
+bool is_section(const std::string& path) { return !find_spec(path) && !child_keys(path).empty(); }
+
+// ---------------------------------------------------------------------------------------------
+// Reading the tree
+
+void read_section(const Field& f, SceneConfig& config, ReadState& state) {
+  const std::vector<std::string> valid = child_keys(f.path);
+  for (auto it = f.node.begin(); it != f.node.end(); ++it) {
+    if (!it->first.IsScalar()) {
+      Field{it->first, f.mark(), f.path, f.sources}.fail("got a non-scalar key", "key names");
+    }
+    const std::string key = it->first.Scalar();
+    const std::string path = f.path.empty() ? key : f.path + "." + key;
+    const Field child{it->second, it->first.Mark(), path, f.sources};
+    const Field key_field{it->first, it->first.Mark(), path, f.sources};
+    // Duplicates: yaml-cpp keeps both entries; the later would silently win.
+    std::size_t count = 0;
+    for (auto jt = f.node.begin(); jt != it; ++jt)
+      if (jt->first.IsScalar() && jt->first.Scalar() == key) ++count;
+    if (count > 0) key_field.fail("duplicate key", "each key once");
+
+    if (const KeySpec* spec = find_spec(path)) {
+      spec->read(child, config, state);
+    } else if (is_section(path)) {
+      if (child.node.IsNull()) continue;  // "solver:" with nothing under it
+      if (!child.node.IsMap())
+        child.fail("got " + describe(child.node), "a map of: " + join(child_keys(path)));
+      read_section(child, config, state);
+    } else {
+      key_field.fail(unknown_key_message(key, valid));
+    }
+  }
+}
+
+// Checks that span keys, after the whole tree is read.
+void finish(SceneConfig& config, const ReadState& state) {
+  const GridConfig defaults;
+  const Vec2 origin = state.origin.value_or(defaults.domain.min);
+  const Vec2 size = state.size.value_or(defaults.domain.max - defaults.domain.min);
+  config.grid.domain = Box2{origin, origin + size};
+
+  if (config.step.transfer == TransferScheme::kPic) {
+    if (state.flip_ratio && config.step.flip_ratio != 0.0) {
+      state.flip_ratio->fail("flip_ratio " + format_double(config.step.flip_ratio) +
+                                 " contradicts method.transfer: pic (PIC is flip_ratio 0)",
+                             "flip_ratio 0 (or absent) with pic, or method.transfer: flip");
+    }
+    config.step.flip_ratio = 0.0;
+  }
+
+  const Box2& d = config.grid.domain;
+  for (std::size_t i = 0; i < config.fluid_regions.size(); ++i) {
+    const std::optional<Box2> b = config.fluid_regions[i].shape.bounds();
+    if (!b) continue;
+    const bool overlaps = b->max.x() > d.min.x() && b->min.x() < d.max.x() &&
+                          b->max.y() > d.min.y() && b->min.y() < d.max.y();
+    if (!overlaps) {
+      state.region_fields[i].fail("the region (bounds " + format_vec2(b->min) + " .. " +
+                                      format_vec2(b->max) + ") lies outside the domain " +
+                                      format_vec2(d.min) + " .. " + format_vec2(d.max),
+                                  "a region that overlaps the domain");
+    }
+  }
+}
+
+std::string read_file_text(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(file.string() + ": cannot open scene file: is a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot open scene file: " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(file.string() + ": cannot open scene file: read error");
+  return text.str();
+}
+
+// Applies "dotted.key=VALUE" to the tree, creating intermediate maps; records the origin.
+void apply_override(const std::string& text, YAML::Node& root, Sources& sources) {
+  const std::string where = "--set " + text;
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos)
+    throw InputError(where +
+                     ": malformed override; expected KEY=VALUE, e.g. "
+                     "domain.resolution=[128,128]");
+  const std::string key(trim(std::string_view(text).substr(0, eq)));
+  const std::string value = text.substr(eq + 1);
+
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  std::string path;
+  for (const std::string& part : parts) {
+    const std::vector<std::string> valid = child_keys(path);
+    const std::string next = path.empty() ? part : path + "." + part;
+    if (part.empty() || (!find_spec(next) && !is_section(next))) {
+      throw InputError(where + ": " + (key.empty() ? "(empty key)" : key) + ": " +
+                       (part.empty() ? "malformed key; expected KEY=VALUE with a dotted key path"
+                                     : unknown_key_message(part, valid)));
+    }
+    if (find_spec(next) && &part != &parts.back())
+      throw InputError(where + ": " + key + ": '" + next + "' has no sub-keys; expected " + next +
+                       "=VALUE");
+    path = next;
+  }
+
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw InputError(where + ": " + key + ": malformed value (" + e.msg +
+                     "); expected a YAML value, e.g. 0.05, pic or [128, 128]");
+  }
+
+  YAML::Node cur = root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (!cur[parts[i]].IsMap()) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    cur.reset(cur[parts[i]]);
+  }
+  cur[parts.back()] = parsed;
+
+  // This override replaces everything earlier at or below its key.
+  std::erase_if(sources.overrides, [&](const auto& o) {
+    const std::string& k = o.first;
+    return k.compare(0, key.size(), key) == 0 && (k.size() == key.size() || k[key.size()] == '.');
+  });
+  sources.overrides.emplace_back(key, where);
+}
+
+}  // namespace
+
+SceneConfig load_scene_config(const std::filesystem::path& file,
+                              const std::vector<std::string>& overrides) {
+  Sources sources{file.string(), {}};
+  const std::string text = read_file_text(file);
+
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    sources.fail(e.mark, "", "malformed YAML: " + e.msg);
+  }
+  const Field root_field{root, YAML::Mark(), "(top level)", &sources};
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);  // an empty file: all defaults
+  if (!root.IsMap()) root_field.fail("got " + describe(root), "a map of: " + join(child_keys("")));
+
+  for (const std::string& o : overrides) apply_override(o, root, sources);
+
+  SceneConfig config;
+  config.source = file;
+  ReadState state;
+  read_section(Field{root, YAML::Mark(), "", &sources}, config, state);
+  finish(config, state);
+  return config;
+}
+
+std::string resolved_scene_yaml(const SceneConfig& config) {
+  std::string out = "# Tide scene, fully resolved (defaults and overrides applied)";
+  if (!config.source.empty()) out += "; read from " + config.source.string();
+  out += "\n";
+  std::vector<std::string> open;  // the sections currently open
+  for (const KeySpec& spec : key_specs()) {
+    std::vector<std::string> parts;
+    for (std::size_t start = 0;;) {
+      const std::size_t dot = spec.path.find('.', start);
+      parts.push_back(spec.path.substr(start, dot == std::string::npos ? dot : dot - start));
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    std::size_t common = 0;
+    while (common < open.size() && common + 1 < parts.size() && open[common] == parts[common])
+      ++common;
+    open.resize(common);
+    for (std::size_t i = common; i + 1 < parts.size(); ++i) {
+      out += std::string(2 * i, ' ') + parts[i] + ":\n";
+      open.push_back(parts[i]);
+    }
+    const std::string indent(2 * (parts.size() - 1), ' ');
+    std::string value = spec.write(config);
+    if (!value.empty() && value.front() == '\n') {  // a block list: indent each line
+      std::string indented;
+      for (char ch : value) indented += ch == '\n' ? "\n" + indent + "  " : std::string(1, ch);
+      value = indented;
+    } else {
+      value = " " + value;
+    }
+    out += indent + parts.back() + ":" + value + "\n";
+  }
+  return out;
+}
+
+std::string scene_schema_text() {
+  const SceneConfig defaults;
+  std::ostringstream out;
+  out << "Tide scene file (YAML). Every key is optional; an absent key keeps its default.\n"
+         "Unknown keys are errors. Units are SI. Override any key from the command line with\n"
+         "--set dotted.key=VALUE (VALUE in YAML syntax, e.g. --set "
+         "domain.resolution=[128,128]).\n\n";
+  std::size_t w_path = 4, w_type = 4, w_default = 7;
+  std::vector<std::string> default_texts;
+  for (const KeySpec& spec : key_specs()) {
+    std::string d = spec.write(defaults);
+    if (!d.empty() && d.front() == '\n') d = "(see below)";
+    default_texts.push_back(d);
+    w_path = std::max(w_path, spec.path.size());
+    w_type = std::max(w_type, spec.type.size());
+    w_default = std::max(w_default, d.size());
+  }
+  const auto pad = [](const std::string& s, std::size_t w) {
+    return s + std::string(w > s.size() ? w - s.size() : 0, ' ');
+  };
+  out << pad("KEY", w_path) << "  " << pad("TYPE", w_type) << "  " << pad("DEFAULT", w_default)
+      << "  UNIT\n";
+  for (std::size_t i = 0; i < key_specs().size(); ++i) {
+    const KeySpec& spec = key_specs()[i];
+    out << pad(spec.path, w_path) << "  " << pad(spec.type, w_type) << "  "
+        << pad(default_texts[i], w_default) << "  " << spec.unit << "\n"
+        << "    " << spec.doc << "\n";
+  }
+  out << "\nShapes (fluid_regions and colliders; lengths in m):\n"
+         "  Each list entry is a map with exactly one shape key and optional modifiers:\n"
+         "    {box: {min: [x, y], max: [x, y]}}                     min < max in x and y\n"
+         "    {circle: {center: [x, y], radius: r}}                 r > 0\n"
+         "    {polygon: {vertices: [[x, y], [x, y], [x, y], ...]}}  simple, >= 3 vertices\n"
+         "    {union: [shape, shape, ...]}                          >= 1 shape\n"
+         "    {intersection: [shape, shape, ...]}                   >= 1 shape\n"
+         "    {difference: [shape, shape, ...]}                     the first minus the rest, >= "
+         "2\n"
+         "  Combinations nest; their parts are entries of the same syntax.\n"
+         "  Modifiers beside the shape key:\n"
+         "    invert: true       swap inside and outside (a container), default false\n"
+         "    velocity: [u, v]   fluid_regions entries only: initial velocity [m/s], default "
+      << format_vec2(FluidRegion{Shape::box(Vec2(0, 0), Vec2(1, 1))}.velocity) << "\n"
+      << "  Example:\n"
+         "    fluid_regions: [ {box: {min: [0.0, 0.0], max: [0.5, 0.5]}, velocity: [1.0, 0.0]} ]\n"
+         "    colliders: [ {difference: [{box: {min: [0, 0], max: [2, 2]}},\n"
+         "                               {circle: {center: [1, 1], radius: 0.9}}]} ]\n";
+  return out.str();
+}
+
+}  // namespace tide

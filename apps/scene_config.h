@@ -1,0 +1,49 @@
+#pragma once
+// A scene file, parsed. This is the only place that knows YAML (apps/scene_config.cpp); the rest
+// of Tide sees plain structs.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/particle_seeding.h"
+#include "core/shapes.h"
+#include "grids/grid_factory.h"
+#include "solvers/step_params.h"
+
+namespace tide {
+
+enum class ParticleFormat { kVtp, kCsv, kNone };
+
+struct OutputConfig {
+  std::filesystem::path dir = "out";  // relative paths are relative to the working directory
+  int every = 1;                      // write particles every N frames (stats every frame)
+  ParticleFormat particle_format = ParticleFormat::kVtp;
+};
+
+struct SceneConfig {
+  std::filesystem::path source;  // the scene file it was read from
+  GridConfig grid;
+  StepParams step;
+  TimeParams time;
+  SeedingParams particles;
+  std::vector<FluidRegion> fluid_regions;
+  std::vector<Shape> colliders;  // static solids, besides the domain walls
+  int threads = 0;               // 0 = all cores
+  OutputConfig output;
+};
+
+// Reads `file`, then applies each override "dotted.key=VALUE" (VALUE in YAML syntax) in order.
+// Every problem throws InputError with one message naming the file, line and column, the key path
+// and what was expected (overrides name "--set KEY=VALUE" instead of a line).
+SceneConfig load_scene_config(const std::filesystem::path& file,
+                              const std::vector<std::string>& overrides = {});
+
+// The fully resolved config (defaults and overrides applied) as YAML that load_scene_config
+// accepts and that resolves to the same SceneConfig.
+std::string resolved_scene_yaml(const SceneConfig& config);
+
+// Every key: path, type, unit, default, meaning. Printed by `tide run --schema`.
+std::string scene_schema_text();
+
+}  // namespace tide

@@ -1,0 +1,138 @@
+#include "apps/simulation.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "core/parallel.h"
+#include "core/particle_seeding.h"
+#include "core/timer.h"
+#include "grids/grid_factory.h"
+#include "solvers/linear_solver_registry.h"
+#include "solvers/substep.h"
+
+namespace tide {
+namespace {
+
+bool all_finite(const std::vector<Vec2>& v, std::size_t& first_bad) {
+  const double bad = parallel_max(v.size(), -1.0, [&](std::size_t p) {
+    return std::isfinite(v[p].x()) && std::isfinite(v[p].y()) ? -1.0 : static_cast<double>(p);
+  });
+  first_bad = bad < 0.0 ? 0 : static_cast<std::size_t>(bad);
+  return bad < 0.0;
+}
+
+}  // namespace
+
+Simulation::Simulation(const SceneConfig& config) : config_(config) {
+  grid_ = make_grid(config_.grid);
+  // Touch the grid once so a grid type that cannot simulate yet fails here, before any work.
+  (void)grid_->num_cells();
+  solids_ = build_solid_geometry(*grid_, config_.colliders);
+  pressure_solver_ = make_linear_solver(config_.step.pressure_solver);
+  viscosity_solver_ = make_linear_solver(config_.step.viscosity_solver);
+  extrapolation_layers_ = config_.step.extrapolation_layers > 0
+                              ? config_.step.extrapolation_layers
+                              : static_cast<int>(std::ceil(config_.time.cfl)) + 2;
+  const Vec2 h = grid_->domain().size().cwiseQuotient(
+      Vec2(config_.grid.resolution[0], config_.grid.resolution[1]));
+  seed_particles(grid_->domain(), h, config_.fluid_regions, config_.colliders, config_.particles,
+                 state_.particles);
+  particle_mass_ = config_.step.density * h.x() * h.y() / config_.particles.per_cell;
+  state_.cell_pressure.setZero(grid_->num_cells());
+  state_.face_velocity.setZero(grid_->num_faces());
+  bin_particles(*grid_, state_.particles, state_.bins);
+}
+
+FrameReport Simulation::advance_frame() {
+  FrameReport report;
+  Stopwatch wall;
+  ++frame_;
+  report.frame = frame_;
+  const double frame_dt = 1.0 / config_.time.fps;
+  const double frame_end = frame_ * frame_dt;
+  const double g = config_.step.gravity.norm();
+  const double h = grid_->min_cell_size();
+  StepSolvers solvers{*pressure_solver_, *viscosity_solver_};
+  while (state_.time < frame_end * (1.0 - 1e-12)) {
+    if (report.substeps >= config_.time.max_substeps)
+      throw SimulationError("frame " + std::to_string(frame_) + ": more than time.max_substeps = " +
+                            std::to_string(config_.time.max_substeps) + " substeps");
+    const double cfl_dt = cfl_time_step(max_particle_speed(state_.particles), g,
+                                        config_.time.cfl, h, frame_dt);
+    const double dt = next_substep(frame_end - state_.time, cfl_dt);
+    ++report.substeps;
+    const std::string where =
+        "frame " + std::to_string(frame_) + ", substep " + std::to_string(report.substeps);
+    StepStats step;
+    try {
+      step = flip_step(*grid_, solids_, config_.step, extrapolation_layers_, dt, solvers, state_);
+    } catch (const SimulationError& e) {
+      throw SimulationError(where + ": " + e.what());
+    }
+    if (frame_end - state_.time < 1e-12 * frame_end) state_.time = frame_end;
+
+    for (int k = 0; k < static_cast<int>(Stage::kCount); ++k) report.stage_ms[k] += step.stage_ms[k];
+    const SolveReport& ps = step.projection.solve;
+    report.pressure_iterations += ps.iterations;
+    report.pressure_residual = std::max(report.pressure_residual, ps.residual);
+    report.pressure_setup_ms += ps.setup_ms;
+    report.pressure_solve_ms += ps.solve_ms;
+    report.divergence_max = std::max(report.divergence_max, step.projection.divergence_max);
+    report.pressure_unknowns = step.projection.unknowns;
+    report.viscosity_iterations += step.viscosity.iterations;
+    report.viscosity_residual = std::max(report.viscosity_residual, step.viscosity.residual);
+
+    // Checks after the step, naming the first stage whose output is wrong.
+    if (!std::isfinite(ps.residual) || !std::isfinite(step.projection.divergence_max))
+      throw SimulationError(where + ", stage pressure: non-finite pressure solve (residual " +
+                            std::to_string(ps.residual) + ")");
+    if (!std::isfinite(step.viscosity.residual))
+      throw SimulationError(where + ", stage viscosity: non-finite viscosity solve");
+    std::size_t bad = 0;
+    if (!all_finite(state_.particles.velocity, bad))
+      throw SimulationError(where + ", stage transfer_to_particles: non-finite velocity at particle " +
+                            std::to_string(bad));
+    if (!all_finite(state_.particles.position, bad))
+      throw SimulationError(where + ", stage advection: non-finite position at particle " +
+                            std::to_string(bad));
+    auto check_convergence = [&](const SolveReport& r, const LinearSolverConfig& c,
+                                 const char* system, bool& converged_flag) {
+      if (r.converged) return;
+      converged_flag = false;
+      const std::string msg = where + ": " + system + " solve did not converge (" +
+                              std::to_string(r.iterations) + " iterations, relative residual " +
+                              std::to_string(r.residual) + " > tolerance " +
+                              std::to_string(c.tolerance) + ")";
+      if (c.on_nonconvergence == NonConvergencePolicy::kFail) throw SimulationError(msg);
+      report.warnings.push_back(msg);
+    };
+    check_convergence(ps, config_.step.pressure_solver, "pressure", report.pressure_converged);
+    check_convergence(step.viscosity, config_.step.viscosity_solver, "viscosity",
+                      report.viscosity_converged);
+  }
+  report.time = state_.time;
+  report.wall_ms = wall.elapsed_ms();
+  return report;
+}
+
+StateMeasures Simulation::measure() const {
+  StateMeasures m;
+  const Particles& p = state_.particles;
+  const Vec2 g = config_.step.gravity;
+  const Vec2 origin = grid_->domain().min;
+  m.max_speed = max_particle_speed(p);
+  m.kinetic_energy =
+      0.5 * particle_mass_ * parallel_sum(p.size(), [&](std::size_t i) { return p.velocity[i].squaredNorm(); });
+  m.potential_energy = particle_mass_ * parallel_sum(p.size(), [&](std::size_t i) {
+                         return -g.dot(p.position[i] - origin);
+                       });
+  ParticleBins bins;
+  bin_particles(*grid_, p, bins);
+  double volume = 0.0;
+  for (CellId c : bins.occupied) volume += grid_->cell_volume(c);
+  m.fluid_volume = volume;
+  return m;
+}
+
+}  // namespace tide

@@ -1,0 +1,198 @@
+// tide: the command line (contract.md). Exit status: 0 success, 2 bad input, 3 the simulation
+// failed, 1 anything unexpected.
+
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "apps/bench.h"
+#include "apps/run_scene.h"
+#include "apps/scene_config.h"
+#include "core/error.h"
+#include "grids/grid_factory.h"
+#include "solvers/linear_solver_registry.h"
+
+namespace {
+
+using tide::InputError;
+
+constexpr const char* kMainHelp = R"(tide: 2D liquid simulation with PIC/FLIP on a MAC grid
+
+usage:
+  tide run SCENE.yaml [options]     run a scene and write its output directory
+  tide run --schema                 print every scene key with type, unit and default
+  tide bench SCENE.yaml [options]   time a scene at several thread counts, per stage
+  tide solvers                      list the registered linear solvers
+  tide grids                        list the registered grid types
+  tide CMD --help                   the options of CMD
+
+exit status: 0 success, 2 bad input, 3 the simulation failed
+)";
+
+constexpr const char* kRunHelp = R"(usage: tide run SCENE.yaml [options]
+
+options:
+  --out DIR               output directory (default: output.dir of the scene)
+  --frames N              frames to simulate after the initial one (time.frames)
+  --threads N             worker threads, 0 = all cores (threads)
+  --set KEY=VALUE         override any scene key by its dotted path, VALUE in YAML syntax,
+                          e.g. --set domain.resolution=[128,128] --set method.transfer=pic
+                          (repeatable; applied in order, before the flags above)
+  --particle-format F     vtp | csv | none (output.particle_format)
+  --quiet                 no progress on stderr
+  --schema                print every scene key and exit
+
+writes DIR/scene.yaml (the resolved scene), DIR/stats.csv (one row per frame) and
+DIR/particles/NNNNN.vtp (or .csv) for every output.every-th frame, frame 0 the initial state.
+)";
+
+constexpr const char* kBenchHelp = R"(usage: tide bench SCENE.yaml [options]
+
+Runs the scene once per thread count without writing output and prints milliseconds per
+substep of each stage, the total, and speed-ups against the first thread count.
+
+options:
+  --threads LIST          comma-separated thread counts (default 1,2)
+  --frames N              frames per run (default: time.frames of the scene)
+  --set KEY=VALUE         override a scene key (repeatable)
+  --json FILE             also write the results as JSON
+)";
+
+int parse_int(std::string_view flag, std::string_view text, int min_value) {
+  int value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || value < min_value)
+    throw InputError(std::string(flag) + " " + std::string(text) + ": expected an integer >= " +
+                     std::to_string(min_value));
+  return value;
+}
+
+struct Args {
+  std::vector<std::string> words;
+  std::size_t next = 0;
+  bool done() const { return next >= words.size(); }
+  const std::string& peek() const { return words[next]; }
+  std::string take_value(const std::string& flag) {
+    if (next >= words.size()) throw InputError(flag + ": missing value");
+    return words[next++];
+  }
+};
+
+int cmd_run(Args& args) {
+  std::optional<std::string> scene;
+  std::vector<std::string> overrides, flag_overrides;
+  tide::RunOptions options;
+  while (!args.done()) {
+    const std::string a = args.words[args.next++];
+    if (a == "--help" || a == "-h") {
+      std::cout << kRunHelp;
+      return 0;
+    } else if (a == "--schema") {
+      std::cout << tide::scene_schema_text();
+      return 0;
+    } else if (a == "--out") {
+      flag_overrides.push_back("output.dir=\"" + args.take_value(a) + "\"");
+    } else if (a == "--frames") {
+      flag_overrides.push_back("time.frames=" + std::to_string(parse_int(a, args.take_value(a), 0)));
+    } else if (a == "--threads") {
+      flag_overrides.push_back("threads=" + std::to_string(parse_int(a, args.take_value(a), 0)));
+    } else if (a == "--particle-format") {
+      flag_overrides.push_back("output.particle_format=" + args.take_value(a));
+    } else if (a == "--set") {
+      overrides.push_back(args.take_value(a));
+    } else if (a == "--quiet") {
+      options.quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("tide run: unknown option '" + a + "' (see tide run --help)");
+    } else if (scene) {
+      throw InputError("tide run: one scene file expected, got '" + *scene + "' and '" + a + "'");
+    } else {
+      scene = a;
+    }
+  }
+  if (!scene) throw InputError("tide run: missing SCENE.yaml (see tide run --help)");
+  overrides.insert(overrides.end(), flag_overrides.begin(), flag_overrides.end());
+  const tide::SceneConfig config = tide::load_scene_config(*scene, overrides);
+  tide::run_scene(config, options, std::cerr);
+  return 0;
+}
+
+int cmd_bench(Args& args) {
+  std::optional<std::string> scene;
+  std::vector<std::string> overrides;
+  tide::BenchOptions options;
+  while (!args.done()) {
+    const std::string a = args.words[args.next++];
+    if (a == "--help" || a == "-h") {
+      std::cout << kBenchHelp;
+      return 0;
+    } else if (a == "--threads") {
+      options.threads.clear();
+      const std::string list = args.take_value(a);
+      std::size_t start = 0;
+      while (start <= list.size()) {
+        const std::size_t comma = std::min(list.find(',', start), list.size());
+        options.threads.push_back(parse_int(a, std::string_view(list).substr(start, comma - start), 1));
+        start = comma + 1;
+      }
+    } else if (a == "--frames") {
+      overrides.push_back("time.frames=" + std::to_string(parse_int(a, args.take_value(a), 1)));
+    } else if (a == "--set") {
+      overrides.push_back(args.take_value(a));
+    } else if (a == "--json") {
+      options.json = args.take_value(a);
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("tide bench: unknown option '" + a + "' (see tide bench --help)");
+    } else if (scene) {
+      throw InputError("tide bench: one scene file expected");
+    } else {
+      scene = a;
+    }
+  }
+  if (!scene) throw InputError("tide bench: missing SCENE.yaml (see tide bench --help)");
+  const tide::SceneConfig config = tide::load_scene_config(*scene, overrides);
+  tide::run_bench(config, options, std::cout);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  for (int i = 1; i < argc; ++i) args.words.emplace_back(argv[i]);
+  try {
+    if (args.done() || args.peek() == "--help" || args.peek() == "-h" || args.peek() == "help") {
+      std::cout << kMainHelp;
+      return args.done() ? 2 : 0;
+    }
+    const std::string cmd = args.words[args.next++];
+    if (cmd == "run") return cmd_run(args);
+    if (cmd == "bench") return cmd_bench(args);
+    if (cmd == "solvers") {
+      for (std::string_view name : tide::linear_solver_names())
+        std::cout << name << "\t" << tide::linear_solver_summary(name) << "\n";
+      return 0;
+    }
+    if (cmd == "grids") {
+      for (std::string_view name : tide::grid_type_names()) std::cout << name << "\n";
+      return 0;
+    }
+    throw InputError("unknown command '" + cmd + "' (see tide --help)");
+  } catch (const tide::InputError& e) {
+    std::cerr << "tide: error: " << e.what() << "\n";
+    return 2;
+  } catch (const tide::NotImplementedError& e) {
+    std::cerr << "tide: error: " << e.what() << "\n";
+    return 2;
+  } catch (const tide::SimulationError& e) {
+    std::cerr << "\ntide: simulation failed: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "tide: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,16 @@
+# The seed's "Dam Breaking": a square column of water in the left corner collapses.
+# 2 m x 2 m, 200 x 200 cells, 480 frames at 60 fps, density 1, inviscid (seed Table 1).
+# 0.51 m column at 4 particles per cell: 10,404 particles (seed: 10,500).
+domain:
+  size: [2.0, 2.0]
+  resolution: [200, 200]
+  grid: mac
+gravity: [0.0, -9.8]
+fluid: {density: 1.0, viscosity: 0.0}
+time: {fps: 60, frames: 480, cfl: 1.0}
+solver:
+  pressure: {linear_solver: mic0, tolerance: 1.0e-6, max_iterations: 1000}
+particles: {per_cell: 4, seed: 1, seeding: jittered}
+fluid_regions:
+  - box: {min: [0.0, 0.0], max: [0.51, 0.51]}
+output: {dir: out/dam_break, every: 1, particle_format: vtp}

@@ -1,0 +1,77 @@
+#pragma once
+// A thin layer over oneTBB. Every parallel loop in Tide goes through here, so the scheduling
+// policy lives in one place. Loops passed to parallel_for must write disjoint outputs per index;
+// then results do not depend on the thread count. Reductions use parallel_sum/parallel_max,
+// which combine fixed-size blocks in a fixed order, so they are bitwise reproducible too.
+
+#include <algorithm>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+namespace tide {
+
+// Runs fn(i) for i in [0, n). Small loops run inline (no task overhead).
+template <class Fn>
+void parallel_for(std::size_t n, Fn&& fn, std::size_t grain = 1024) {
+  if (n <= grain) {
+    for (std::size_t i = 0; i < n; ++i) fn(i);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) fn(i);
+                    });
+}
+
+// Deterministic reduction: block partial results are combined in block order, independent of
+// which thread computed them.
+template <class T, class Fn, class Combine>
+T parallel_reduce_ordered(std::size_t n, T identity, Fn&& value, Combine&& combine,
+                          std::size_t block = 4096) {
+  const std::size_t blocks = (n + block - 1) / block;
+  std::vector<T> partial(blocks, identity);
+  parallel_for(
+      blocks,
+      [&](std::size_t b) {
+        T acc = identity;
+        const std::size_t end = std::min(n, (b + 1) * block);
+        for (std::size_t i = b * block; i < end; ++i) acc = combine(acc, value(i));
+        partial[b] = acc;
+      },
+      1);
+  T total = identity;
+  for (const T& p : partial) total = combine(total, p);
+  return total;
+}
+
+template <class Fn>
+double parallel_sum(std::size_t n, Fn&& value) {
+  return parallel_reduce_ordered(n, 0.0, value, [](double a, double b) { return a + b; });
+}
+
+template <class Fn>
+double parallel_max(std::size_t n, double identity, Fn&& value) {
+  return parallel_reduce_ordered(n, identity, value,
+                                 [](double a, double b) { return a > b ? a : b; });
+}
+
+// Limits oneTBB to `threads` workers while alive (0 = all cores).
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(int threads) {
+    if (threads > 0) {
+      control_ = std::make_unique<tbb::global_control>(
+          tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+    }
+  }
+
+ private:
+  std::unique_ptr<tbb::global_control> control_;
+};
+
+}  // namespace tide

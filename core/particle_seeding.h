@@ -1,0 +1,38 @@
+#pragma once
+// Filling shapes with marker particles (the seed's particle emitter, volume mode).
+
+#include <cstdint>
+#include <vector>
+
+#include "core/particles.h"
+#include "core/shapes.h"
+
+namespace tide {
+
+enum class SeedingPattern {
+  kJittered,  // one particle per stratum at a uniformly random place in it
+  kLattice,   // one particle at each stratum's centre
+};
+
+struct SeedingParams {
+  int per_cell = 4;  // particles per grid cell; a perfect square (1, 4, 9, 16, ...)
+  SeedingPattern pattern = SeedingPattern::kJittered;
+  std::uint64_t seed = 1;  // random seed of the jitter; the same seed gives the same particles
+};
+
+struct FluidRegion {
+  Shape shape;
+  Vec2 velocity = Vec2::Zero();  // initial velocity [m/s]
+};
+
+// Seeds particles in every cell of the regular lattice (cell_size, over `domain`) whose strata
+// centres (lattice) or jittered points fall inside a region and outside every collider
+// (collider signed distance > 0). A cell of side h is split into s x s strata, s = sqrt(per_cell).
+// Regions are processed in order; a point inside several regions is seeded once, taking the
+// velocity of the first. Deterministic for a given seed. Throws InputError for a per_cell that is
+// not a positive perfect square.
+void seed_particles(const Box2& domain, const Vec2& cell_size,
+                    const std::vector<FluidRegion>& regions, const std::vector<Shape>& colliders,
+                    const SeedingParams& params, Particles& particles);
+
+}  // namespace tide

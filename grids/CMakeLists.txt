@@ -1,0 +1,7 @@
+add_library(tide_grids
+  mac_grid.cpp
+  quadtree_grid.cpp
+  grid_factory.cpp
+  solid_geometry.cpp
+)
+target_link_libraries(tide_grids PUBLIC tide_core)

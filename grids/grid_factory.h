@@ -1,0 +1,25 @@
+#pragma once
+// The registry of grid types: `domain.grid` names a type, make_grid builds it.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "grids/grid.h"
+
+namespace tide {
+
+struct GridConfig {
+  std::string type = "mac";             // a name from grid_type_names()
+  Box2 domain{Vec2(0.0, 0.0), Vec2(1.0, 1.0)};  // [m]
+  std::array<Index, 2> resolution{64, 64};      // cells along x and y (finest level on a quadtree)
+};
+
+// Throws InputError for an unknown type (listing the known ones) or a bad size/resolution, and
+// NotImplementedError for a registered type that cannot simulate yet.
+std::unique_ptr<Grid> make_grid(const GridConfig& config);
+std::vector<std::string_view> grid_type_names();
+
+}  // namespace tide

@@ -1,0 +1,64 @@
+#include "grids/mac_grid.h"
+
+#include <string>
+
+#include "core/error.h"
+
+namespace tide {
+
+MacGrid::MacGrid(const Box2& domain, Index nx, Index ny) : domain_(domain), nx_(nx), ny_(ny) {
+  if (nx < 1 || ny < 1)
+    throw InputError("MAC grid: resolution must be at least 1 x 1, got " + std::to_string(nx) +
+                     " x " + std::to_string(ny));
+  const Vec2 size = domain.size();
+  if (!(size.x() > 0.0) || !(size.y() > 0.0))
+    throw InputError("MAC grid: the domain must have positive size");
+  h_ = Vec2(size.x() / nx, size.y() / ny);
+  inv_h_ = Vec2(nx / size.x(), ny / size.y());
+}
+
+CellFaceList MacGrid::cell_faces(CellId c) const {
+  const Index i = c % nx_;
+  const Index j = c / nx_;
+  CellFaceList faces;
+  faces.push_back({x_face(i, j), -1});
+  faces.push_back({x_face(i + 1, j), +1});
+  faces.push_back({y_face(i, j), -1});
+  faces.push_back({y_face(i, j + 1), +1});
+  return faces;
+}
+
+Vec2 MacGrid::face_center(FaceId f) const {
+  const auto [i, j] = face_ij(f);
+  if (f < num_x_faces()) return domain_.min + Vec2(i * h_.x(), (j + 0.5) * h_.y());
+  return domain_.min + Vec2((i + 0.5) * h_.x(), j * h_.y());
+}
+
+std::array<CellId, 2> MacGrid::face_cells(FaceId f) const {
+  const auto [i, j] = face_ij(f);
+  if (f < num_x_faces())
+    return {i > 0 ? cell(i - 1, j) : kNoCell, i < nx_ ? cell(i, j) : kNoCell};
+  return {j > 0 ? cell(i, j - 1) : kNoCell, j < ny_ ? cell(i, j) : kNoCell};
+}
+
+std::array<NodeId, 2> MacGrid::face_nodes(FaceId f) const {
+  const auto [i, j] = face_ij(f);
+  if (f < num_x_faces()) return {node(i, j), node(i, j + 1)};
+  return {node(i, j), node(i + 1, j)};
+}
+
+FaceList MacGrid::face_neighbors(FaceId f) const {
+  const auto [i, j] = face_ij(f);
+  const bool is_x = f < num_x_faces();
+  const Index sx = is_x ? nx_ + 1 : nx_;
+  const Index sy = is_x ? ny_ : ny_ + 1;
+  const Index base = is_x ? 0 : num_x_faces();
+  FaceList n;
+  if (i > 0) n.push_back(base + (i - 1) + sx * j);
+  if (i + 1 < sx) n.push_back(base + (i + 1) + sx * j);
+  if (j > 0) n.push_back(base + i + sx * (j - 1));
+  if (j + 1 < sy) n.push_back(base + i + sx * (j + 1));
+  return n;
+}
+
+}  // namespace tide

@@ -1,0 +1,25 @@
+#pragma once
+// Conjugate gradients from Eigen: `cg` (Jacobi / diagonal preconditioner) and `iccg` (Eigen's
+// IncompleteCholesky with diagonal shift, Lin & More 1999). Convergence test: relative residual
+// ||b - A x||_2 <= tolerance * ||b||_2.
+
+#include <string_view>
+
+#include "solvers/linear_solver.h"
+
+namespace tide {
+
+enum class EigenCgPreconditioner { kDiagonal, kIncompleteCholesky };
+
+class EigenCgSolver final : public LinearSolver {
+ public:
+  EigenCgSolver(const LinearSolverConfig& config, EigenCgPreconditioner preconditioner);
+  SolveReport solve(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
+  std::string_view name() const override;
+
+ private:
+  LinearSolverConfig config_;
+  EigenCgPreconditioner preconditioner_;
+};
+
+}  // namespace tide

@@ -1,0 +1,56 @@
+#include "solvers/extrapolation.h"
+
+#include "core/parallel.h"
+
+namespace tide {
+
+std::size_t extrapolate_velocity(const Grid& grid, int layers,
+                                 std::vector<std::uint8_t>& face_valid, FaceField& u) {
+  const Index faces = grid.num_faces();
+  // The first front: invalid neighbours of valid faces, each once, in increasing id order of
+  // discovery (deterministic). `queued` marks faces already in a front.
+  std::vector<std::uint8_t> queued(faces, 0);
+  std::vector<FaceId> front;
+  for (FaceId f = 0; f < faces; ++f) {
+    if (!face_valid[f]) continue;
+    for (FaceId nb : grid.face_neighbors(f))
+      if (!face_valid[nb] && !queued[nb]) {
+        queued[nb] = 1;
+        front.push_back(nb);
+      }
+  }
+  std::size_t filled = 0;
+  std::vector<double> value;
+  std::vector<FaceId> next;
+  for (int layer = 0; layer < layers && !front.empty(); ++layer) {
+    // Means over neighbours valid before this layer (computed first, written after), so the
+    // result does not depend on the order within the layer.
+    value.assign(front.size(), 0.0);
+    parallel_for(front.size(), [&](std::size_t k) {
+      double sum = 0.0;
+      int count = 0;
+      for (FaceId nb : grid.face_neighbors(front[k]))
+        if (face_valid[nb]) {
+          sum += u[nb];
+          ++count;
+        }
+      value[k] = count > 0 ? sum / count : 0.0;
+    }, 256);
+    for (std::size_t k = 0; k < front.size(); ++k) {
+      u[front[k]] = value[k];
+      face_valid[front[k]] = 1;
+    }
+    filled += front.size();
+    next.clear();
+    for (FaceId f : front)
+      for (FaceId nb : grid.face_neighbors(f))
+        if (!face_valid[nb] && !queued[nb]) {
+          queued[nb] = 1;
+          next.push_back(nb);
+        }
+    front.swap(next);
+  }
+  return filled;
+}
+
+}  // namespace tide

@@ -1,0 +1,20 @@
+#pragma once
+// Velocity extrapolation from the faces known after projection into the faces around them
+// (air and solid), layer by layer: each face of the next layer takes the mean of its valid
+// same-axis neighbours (Bridson, "Fluid Simulation for Computer Graphics", 2nd ed., Sec. 4.4;
+// Batty's extrapolate()). Only `layers` rings around the fluid are touched, so the work is
+// proportional to the fluid's surface, not to the grid.
+
+#include <cstdint>
+#include <vector>
+
+#include "grids/grid.h"
+
+namespace tide {
+
+// face_valid: in, 1 where face_velocity is known; out, also 1 on the faces filled.
+// Returns the number of faces filled.
+std::size_t extrapolate_velocity(const Grid& grid, int layers, std::vector<std::uint8_t>& face_valid,
+                                 FaceField& face_velocity);
+
+}  // namespace tide

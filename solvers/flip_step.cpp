@@ -1,0 +1,78 @@
+#include "solvers/flip_step.h"
+
+#include <cmath>
+
+#include "core/timer.h"
+#include "solvers/body_force.h"
+#include "solvers/extrapolation.h"
+#include "solvers/liquid_level_set.h"
+#include "solvers/solid_boundary.h"
+#include "solvers/viscosity.h"
+#include "transfer/advect_particles.h"
+#include "transfer/faces_to_particles.h"
+#include "transfer/particles_to_faces.h"
+
+namespace tide {
+
+StepStats flip_step(const Grid& grid, const SolidGeometry& solids, const StepParams& p,
+                    int extrapolation_layers, double dt, StepSolvers solvers, SimState& s) {
+  StepStats stats;
+  Stopwatch clock;
+  auto lap = [&](Stage stage) {
+    stats.stage_ms[static_cast<int>(stage)] += clock.elapsed_ms();
+    clock.restart();
+  };
+  const double flip_ratio = p.transfer == TransferScheme::kPic ? 0.0 : p.flip_ratio;
+
+  // particles -> bins, face_velocity, face_weight, face_velocity_saved, liquid_phi
+  bin_particles(grid, s.particles, s.bins);
+  particles_to_faces(grid, s.particles, s.bins, s.face_velocity, s.face_weight);
+  if (flip_ratio > 0.0) s.face_velocity_saved = s.face_velocity;
+  liquid_level_set(grid, s.particles, s.bins, solids, s.liquid_phi);
+  lap(Stage::kTransferToGrid);
+
+  // face_velocity += dt g
+  add_body_force(grid, p.gravity, dt, s.face_weight, s.face_velocity);
+  lap(Stage::kForces);
+
+  // face_velocity <- (I - dt nu L)^-1 face_velocity, only for a viscous fluid
+  if (p.viscosity > 0.0)
+    stats.viscosity = apply_viscosity(
+        grid, solids, s.liquid_phi, dt,
+        ViscosityParams{.viscosity = p.viscosity, .density = p.density,
+                        .no_slip_walls = std::isinf(p.friction)},
+        solvers.viscosity, s.face_velocity);
+  lap(Stage::kViscosity);
+
+  // face_velocity: friction of the seed's Eq. (10) near walls and colliders
+  apply_friction(grid, solids, p.friction, s.face_velocity);
+  lap(Stage::kBoundary);
+
+  // face_velocity <- divergence-free; cell_pressure, face_valid
+  stats.projection = project_pressure(
+      grid, solids, s.liquid_phi, dt,
+      ProjectionParams{.density = p.density, .min_surface_fraction = p.min_surface_fraction},
+      solvers.pressure, s.face_velocity, s.cell_pressure, s.face_valid);
+  lap(Stage::kPressure);
+
+  // face_velocity on faces near the fluid that are not valid; then solid faces constrained
+  extrapolate_velocity(grid, extrapolation_layers, s.face_valid, s.face_velocity);
+  constrain_solid_faces(grid, solids, s.face_velocity);
+  lap(Stage::kExtrapolation);
+
+  // particles.velocity <- PIC/FLIP blend of face_velocity (and face_velocity_saved)
+  faces_to_particles(grid, s.face_velocity, flip_ratio > 0.0 ? s.face_velocity_saved : s.face_velocity,
+                     flip_ratio, s.particles);
+  lap(Stage::kTransferToParticles);
+
+  // particles.position <- RK2 through face_velocity, kept in the domain and out of solids
+  advect_particles(grid, s.face_velocity, dt, s.particles);
+  stats.particles_pushed_out_of_solids =
+      keep_particles_in_fluid_domain(grid, solids, 1e-3 * grid.min_cell_size(), s.particles);
+  lap(Stage::kAdvection);
+
+  s.time += dt;
+  return stats;
+}
+
+}  // namespace tide

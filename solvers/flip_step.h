@@ -1,0 +1,48 @@
+#pragma once
+// One substep of the PIC/FLIP liquid solver: the seed's pipeline as a flat list of stages.
+
+#include <array>
+#include <string_view>
+
+#include "grids/grid.h"
+#include "grids/solid_geometry.h"
+#include "solvers/linear_solver.h"
+#include "solvers/pressure_projection.h"
+#include "solvers/sim_state.h"
+#include "solvers/step_params.h"
+
+namespace tide {
+
+// Stages in the order they run; names are the `tide bench` / stats column names.
+enum class Stage {
+  kTransferToGrid,
+  kForces,
+  kViscosity,
+  kBoundary,
+  kPressure,
+  kExtrapolation,
+  kTransferToParticles,
+  kAdvection,
+  kCount
+};
+inline constexpr std::array<std::string_view, static_cast<int>(Stage::kCount)> kStageNames{
+    "transfer_to_grid", "forces",        "viscosity",           "boundary",
+    "pressure",         "extrapolation", "transfer_to_particles", "advection"};
+
+struct StepStats {
+  std::array<double, static_cast<int>(Stage::kCount)> stage_ms{};
+  ProjectionStats projection;
+  SolveReport viscosity;
+  std::size_t particles_pushed_out_of_solids = 0;
+};
+
+struct StepSolvers {
+  LinearSolver& pressure;
+  LinearSolver& viscosity;
+};
+
+// Advances `state` by dt. Reads grid, solids, params; writes state.
+StepStats flip_step(const Grid& grid, const SolidGeometry& solids, const StepParams& params,
+                    int extrapolation_layers, double dt, StepSolvers solvers, SimState& state);
+
+}  // namespace tide

@@ -1,0 +1,42 @@
+#pragma once
+// Conjugate gradients preconditioned with modified incomplete Cholesky, MIC(0) (Bridson,
+// "Fluid Simulation for Computer Graphics", 2nd ed., Sec. 5.4; Gustafsson 1978).
+//
+// The factor L has the sparsity of the lower triangle of A (no fill). "Modified": the fill-in
+// that IC(0) would drop is added back to the diagonal (a fraction `tuning` of it), so that L L^T
+// has A's row sums, which is what makes the preconditioner effective on Poisson problems:
+//   e_i = A_ii - sum_{j<i} (A_ij p_j)^2 - tuning * sum_{j<i} A_ij p_j^2 (sum_{k>j, k!=i} A_jk),
+//   p_i = 1 / sqrt(e_i).
+// Safety: where e_i < safety * A_ii (a nearly singular pivot), e_i = A_ii is used instead.
+// Written over the assembled CSR matrix, so it serves any grid (the quadtree too).
+// Convergence test: ||b - A x||_2 <= tolerance * ||b||_2 (the recurrence residual).
+
+#include <vector>
+
+#include "solvers/linear_solver.h"
+
+namespace tide {
+
+struct Mic0Params {
+  double tuning = 0.97;  // Bridson's tau: 0 gives IC(0), 1 full MIC
+  double safety = 0.25;  // Bridson's sigma
+};
+
+class Mic0PcgSolver final : public LinearSolver {
+ public:
+  explicit Mic0PcgSolver(const LinearSolverConfig& config, Mic0Params params = {});
+  SolveReport solve(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
+  std::string_view name() const override { return "mic0"; }
+
+ private:
+  void factor(const SparseMatrix& a);
+  void apply_preconditioner(const SparseMatrix& a, const Eigen::VectorXd& r,
+                            Eigen::VectorXd& z) const;
+
+  LinearSolverConfig config_;
+  Mic0Params params_;
+  Eigen::VectorXd inv_sqrt_pivot_;  // p_i
+  std::vector<int> diagonal_pos_;   // index of A_ii in each CSR row
+};
+
+}  // namespace tide

@@ -1,0 +1,197 @@
+#include "solvers/pressure_projection.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/parallel.h"
+
+namespace tide {
+namespace {
+
+// theta of [BBB07]/ghost fluid: where between the centres of fluid cell c (phi_c < 0) and air
+// cell n (phi_n >= 0) the surface crosses, as a fraction of the distance from c.
+double surface_fraction(double phi_c, double phi_n, double min_fraction) {
+  return std::max(phi_c / (phi_c - phi_n), min_fraction);
+}
+
+}  // namespace
+
+PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& solids,
+                                        const CellField& liquid_phi, const FaceField& u,
+                                        double dt, const ProjectionParams& params) {
+  PressureSystem sys;
+  const Index cells = grid.num_cells();
+  const FaceField& w = solids.face_fluid_fraction;
+  sys.cell_row.assign(cells, -1);
+  for (CellId c = 0; c < cells; ++c) {
+    if (liquid_phi[c] >= 0.0) continue;
+    bool open = false;
+    for (const CellFace& cf : grid.cell_faces(c)) open = open || w[cf.face] > 0.0;
+    if (!open) continue;
+    sys.cell_row[c] = static_cast<Index>(sys.row_cell.size());
+    sys.row_cell.push_back(c);
+  }
+  const Index n = static_cast<Index>(sys.row_cell.size());
+  sys.rhs.setZero(n);
+
+  // Connected components of the fluid through open faces; note which ones touch air.
+  std::vector<Index> component(n, -1);
+  std::vector<std::uint8_t> touches_air;
+  std::vector<Index> stack;
+  for (Index start = 0; start < n; ++start) {
+    if (component[start] >= 0) continue;
+    const Index id = static_cast<Index>(touches_air.size());
+    touches_air.push_back(0);
+    component[start] = id;
+    stack.assign(1, start);
+    while (!stack.empty()) {
+      const Index row = stack.back();
+      stack.pop_back();
+      const CellId c = sys.row_cell[row];
+      for (const CellFace& cf : grid.cell_faces(c)) {
+        if (w[cf.face] <= 0.0) continue;
+        const CellId nb = across(grid, cf.face, c);
+        if (nb == kNoCell) continue;
+        const Index nb_row = sys.cell_row[nb];
+        if (nb_row < 0) {
+          touches_air[id] = 1;
+        } else if (component[nb_row] < 0) {
+          component[nb_row] = id;
+          stack.push_back(nb_row);
+        }
+      }
+    }
+  }
+  std::vector<Index> pin_of_component(touches_air.size(), -1);
+  for (Index row = 0; row < n; ++row)
+    if (!touches_air[component[row]] && pin_of_component[component[row]] < 0) {
+      pin_of_component[component[row]] = row;
+      sys.pinned_rows.push_back(row);
+    }
+
+  // Rows in increasing cell order; each row's entries sorted by column before insertion.
+  const double rho_over_dt = params.density / dt;
+  sys.matrix.resize(n, n);
+  sys.matrix.reserve(Eigen::VectorXi::Constant(n, CellFaceList().items.size() + 1));
+  for (Index row = 0; row < n; ++row) {
+    const CellId c = sys.row_cell[row];
+    const bool pinned = pin_of_component[component[row]] == row;
+    std::array<std::pair<Index, double>, 9> entries;
+    int count = 0;
+    double diagonal = 0.0;
+    double flux = 0.0;
+    for (const CellFace& cf : grid.cell_faces(c)) {
+      const FaceId f = cf.face;
+      if (w[f] <= 0.0) continue;
+      flux += cf.sign * w[f] * grid.face_area(f) * u[f];
+      const CellId nb = across(grid, f, c);
+      if (nb == kNoCell) continue;  // cannot happen: domain-boundary faces are closed
+      const double k = w[f] * grid.face_area(f) / grid.face_cell_distance(f);
+      const Index nb_row = sys.cell_row[nb];
+      if (nb_row >= 0) {
+        diagonal += k;
+        const bool nb_pinned = pin_of_component[component[nb_row]] == nb_row;
+        if (!pinned && !nb_pinned) entries[count++] = {nb_row, -k};
+      } else {
+        diagonal += k / surface_fraction(liquid_phi[c], liquid_phi[nb],
+                                         params.min_surface_fraction);
+      }
+    }
+    sys.rhs[row] = -rho_over_dt * flux;
+    if (pinned) diagonal = 1.0;
+    entries[count++] = {row, diagonal};
+    std::sort(entries.begin(), entries.begin() + count,
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (int e = 0; e < count; ++e) sys.matrix.insert(row, entries[e].first) = entries[e].second;
+  }
+  sys.matrix.makeCompressed();
+
+  // A closed component's equations sum to zero: make the right-hand side consistent (round-off
+  // in the fluxes would otherwise leave it slightly outside the range), then pin.
+  if (!sys.pinned_rows.empty()) {
+    std::vector<double> sum(touches_air.size(), 0.0);
+    std::vector<Index> size(touches_air.size(), 0);
+    for (Index row = 0; row < n; ++row)
+      if (!touches_air[component[row]]) {
+        sum[component[row]] += sys.rhs[row];
+        ++size[component[row]];
+      }
+    for (Index row = 0; row < n; ++row) {
+      const Index id = component[row];
+      if (!touches_air[id]) sys.rhs[row] -= sum[id] / size[id];
+    }
+    for (Index row : sys.pinned_rows) sys.rhs[row] = 0.0;
+  }
+  return sys;
+}
+
+double max_fluid_divergence(const Grid& grid, const SolidGeometry& solids,
+                            const CellField& liquid_phi, const FaceField& u) {
+  const FaceField& w = solids.face_fluid_fraction;
+  return parallel_max(static_cast<std::size_t>(grid.num_cells()), 0.0, [&](std::size_t ci) {
+    const CellId c = static_cast<CellId>(ci);
+    if (liquid_phi[c] >= 0.0) return 0.0;
+    double flux = 0.0;
+    for (const CellFace& cf : grid.cell_faces(c))
+      flux += cf.sign * w[cf.face] * grid.face_area(cf.face) * u[cf.face];
+    return std::abs(flux) / grid.cell_volume(c);
+  });
+}
+
+ProjectionStats project_pressure(const Grid& grid, const SolidGeometry& solids,
+                                 const CellField& liquid_phi, double dt,
+                                 const ProjectionParams& params, LinearSolver& solver,
+                                 FaceField& u, CellField& cell_pressure,
+                                 std::vector<std::uint8_t>& face_valid) {
+  ProjectionStats stats;
+  const PressureSystem sys = assemble_pressure_system(grid, solids, liquid_phi, u, dt, params);
+  const Index n = static_cast<Index>(sys.row_cell.size());
+  stats.unknowns = n;
+
+  Eigen::VectorXd p(n);
+  for (Index row = 0; row < n; ++row) p[row] = cell_pressure[sys.row_cell[row]];
+  for (Index row : sys.pinned_rows) p[row] = 0.0;
+  if (n > 0) stats.solve = solver.solve(sys.matrix, sys.rhs, p);
+
+  cell_pressure.setZero(grid.num_cells());
+  for (Index row = 0; row < n; ++row) cell_pressure[sys.row_cell[row]] = p[row];
+
+  // Velocity update on open faces next to fluid (the gradient uses the ghost pressure 0 at the
+  // surface, theta of the way to the air cell). Work over the fluid rows only; each face is
+  // written by one row: its minus-side cell if that is a row, else its plus-side cell.
+  const FaceField& w = solids.face_fluid_fraction;
+  face_valid.assign(grid.num_faces(), 0);
+  const double dt_over_rho = dt / params.density;
+  auto row_of = [&](CellId c) { return c == kNoCell ? -1 : sys.cell_row[c]; };
+  parallel_for(static_cast<std::size_t>(n), [&](std::size_t row) {
+    const CellId c = sys.row_cell[row];
+    for (const CellFace& cf : grid.cell_faces(c)) {
+      const FaceId f = cf.face;
+      if (w[f] <= 0.0) continue;
+      const auto cells = grid.face_cells(f);
+      const bool fluid_minus = row_of(cells[0]) >= 0;
+      const bool fluid_plus = row_of(cells[1]) >= 0;
+      if (cf.sign < 0 && fluid_minus) continue;  // the minus-side row writes this face
+      double theta = 1.0;
+      if (!fluid_minus || !fluid_plus) {
+        const CellId a = fluid_minus ? cells[1] : cells[0];
+        theta = surface_fraction(liquid_phi[c], liquid_phi[a], params.min_surface_fraction);
+      }
+      const double p_minus = fluid_minus ? cell_pressure[cells[0]] : 0.0;
+      const double p_plus = fluid_plus ? cell_pressure[cells[1]] : 0.0;
+      u[f] -= dt_over_rho * (p_plus - p_minus) / (theta * grid.face_cell_distance(f));
+      face_valid[f] = 1;
+    }
+  }, 256);
+  stats.divergence_max = parallel_max(static_cast<std::size_t>(n), 0.0, [&](std::size_t row) {
+    const CellId c = sys.row_cell[row];
+    double flux = 0.0;
+    for (const CellFace& cf : grid.cell_faces(c))
+      flux += cf.sign * w[cf.face] * grid.face_area(cf.face) * u[cf.face];
+    return std::abs(flux) / grid.cell_volume(c);
+  });
+  return stats;
+}
+
+}  // namespace tide

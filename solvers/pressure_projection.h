@@ -1,0 +1,69 @@
+#pragma once
+// Pressure projection: the variational, fractional single-phase solve of Batty, Bertails &
+// Bridson 2007 ([BBB07]) with a ghost-fluid free surface (Gibou et al. 2002; Enright et al. 2003).
+//
+// Unknowns: pressure in fluid cells (liquid_phi < 0) that have at least one open face. For each
+// such cell c and open face f (fluid fraction w_f > 0, area L_f, cell-centre distance d_f,
+// outward sign s_f), the finite-volume form of div(w grad p) = (rho/dt) div(w u) is
+//   sum_f (w_f L_f / d_f) (p_c - p_n) / theta_f = -(rho/dt) sum_f s_f w_f L_f u_f    [BBB07 Eq. 9]
+// with p_n = 0 and theta_f = phi_c / (phi_c - phi_n) (clamped below by min_surface_fraction)
+// where the neighbour n is air, theta_f = 1 where it is fluid. The matrix is symmetric positive
+// definite once a component of the fluid touches air; a component that touches no air (a closed
+// box full of fluid: all-Neumann, singular) gets its right-hand side projected to zero mean and
+// one pressure pinned to 0, which leaves the velocity update exact.
+//
+// After the solve, every open face next to a fluid cell gets u_f -= dt/rho (p_+ - p_-) / (theta d)
+// and is marked valid; the others are left for extrapolation. Pressure is in Pa (per metre of
+// depth).
+//
+// Divergence reported: the fractional-weighted divergence (sum_f s_f w_f L_f u_f) / V_c [1/s],
+// the quantity the projection drives to zero. With the solver's relative residual tolerance tol,
+// max_c |div_c| <= tol * ||b||_2 * dt / (rho * min_c V_c).
+
+#include <cstdint>
+#include <vector>
+
+#include "grids/grid.h"
+#include "grids/solid_geometry.h"
+#include "solvers/linear_solver.h"
+
+namespace tide {
+
+struct ProjectionParams {
+  double density = 1000.0;             // [kg/m^3]
+  double min_surface_fraction = 0.01;  // lower clamp of theta
+};
+
+struct PressureSystem {
+  SparseMatrix matrix;                 // dimensionless in 2D (w L / d)
+  Eigen::VectorXd rhs;                 // [Pa]: -(rho/dt) * weighted flux
+  std::vector<CellId> row_cell;        // cell of each unknown
+  std::vector<Index> cell_row;         // unknown of each cell, or -1
+  std::vector<Index> pinned_rows;      // one per all-Neumann component
+};
+
+struct ProjectionStats {
+  SolveReport solve;
+  Index unknowns = 0;
+  double divergence_max = 0.0;  // after projection, over fluid cells [1/s]
+};
+
+// Builds the system above (exposed for tests and solver benchmarks).
+PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& solids,
+                                        const CellField& liquid_phi, const FaceField& face_velocity,
+                                        double dt, const ProjectionParams& params);
+
+// Max over fluid cells of the fractional-weighted divergence [1/s].
+double max_fluid_divergence(const Grid& grid, const SolidGeometry& solids,
+                            const CellField& liquid_phi, const FaceField& face_velocity);
+
+// Projects face_velocity (in/out). cell_pressure: warm start on entry (values in cells that were
+// fluid), the new pressure on exit (0 outside the fluid). face_valid (out): 1 where the velocity
+// is known after projection.
+ProjectionStats project_pressure(const Grid& grid, const SolidGeometry& solids,
+                                 const CellField& liquid_phi, double dt,
+                                 const ProjectionParams& params, LinearSolver& solver,
+                                 FaceField& face_velocity, CellField& cell_pressure,
+                                 std::vector<std::uint8_t>& face_valid);
+
+}  // namespace tide

@@ -1,0 +1,26 @@
+#pragma once
+// The whole simulation state: particles and the grid fields of the last substep. A plain struct;
+// every stage names the members it reads and writes.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/particles.h"
+#include "grids/grid.h"
+#include "transfer/particle_bins.h"
+
+namespace tide {
+
+struct SimState {
+  double time = 0.0;  // simulated time [s]
+  Particles particles;
+  FaceField face_velocity;        // [m/s], normal component on each face
+  FaceField face_velocity_saved;  // after P2G, before forces (the FLIP reference)
+  FaceField face_weight;          // P2G kernel weight sums
+  CellField liquid_phi;           // liquid signed distance at cell centres [m]
+  CellField cell_pressure;        // [Pa], 0 outside the fluid; the next solve's first guess
+  std::vector<std::uint8_t> face_valid;  // 1 where face_velocity is known this substep
+  ParticleBins bins;              // particles by cell (rebuilt each substep)
+};
+
+}  // namespace tide

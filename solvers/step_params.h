@@ -1,0 +1,52 @@
+#pragma once
+// Plain parameter structs of a simulation step. Defaults live here, not in the config parser.
+
+#include <string>
+
+#include "core/types.h"
+
+namespace tide {
+
+enum class TransferScheme {
+  kPic,   // particle-in-cell (Harlow 1964): particles take the grid velocity
+  kFlip,  // FLIP (Brackbill & Ruppel 1986), blended with PIC by flip_ratio
+};
+
+enum class NonConvergencePolicy {
+  kWarn,  // a line on stderr and a flag in stats.csv
+  kFail,  // stop the run with exit status 3
+};
+
+struct LinearSolverConfig {
+  std::string name = "cg";  // a name from linear_solver_names()
+  // Stop when ||b - A x||_2 <= tolerance * ||b||_2 (relative residual, 2-norm).
+  double tolerance = 1e-6;
+  int max_iterations = 1000;
+  NonConvergencePolicy on_nonconvergence = NonConvergencePolicy::kWarn;
+};
+
+struct StepParams {
+  Vec2 gravity = Vec2(0.0, -9.81);  // [m/s^2]
+  double density = 1000.0;          // [kg/m^3]
+  double viscosity = 0.0;           // dynamic viscosity mu [Pa*s]; 0 skips the viscosity stage
+  TransferScheme transfer = TransferScheme::kFlip;
+  double flip_ratio = 1.0;  // FLIP share of the G2P update: 0 = PIC, 1 = pure FLIP
+  // Friction coefficient lambda of the seed's Eq. (10) on walls and colliders; 0 = free slip.
+  double friction = 0.0;
+  // Smallest ghost-fluid fraction theta at the free surface (clamps 1/theta in the pressure
+  // matrix; Gibou et al. 2002 / Batty's 0.01).
+  double min_surface_fraction = 0.01;
+  // Layers of faces the velocity is extrapolated into air; 0 = ceil(cfl) + 2.
+  int extrapolation_layers = 0;
+  LinearSolverConfig pressure_solver;
+  LinearSolverConfig viscosity_solver;
+};
+
+struct TimeParams {
+  double fps = 60.0;      // output frames per simulated second [1/s]
+  int frames = 480;       // frames after the initial one
+  double cfl = 1.0;       // max distance a particle travels per substep, in cells
+  int max_substeps = 1000;  // per frame; more is a simulation failure
+};
+
+}  // namespace tide

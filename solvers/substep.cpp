@@ -1,0 +1,31 @@
+#include "solvers/substep.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/parallel.h"
+
+namespace tide {
+
+double max_particle_speed(const Particles& particles) {
+  return parallel_max(particles.size(), 0.0,
+                      [&](std::size_t p) { return particles.velocity[p].norm(); });
+}
+
+double cfl_time_step(double v, double g, double cfl, double h, double max_dt) {
+  const double reach = cfl * h;
+  double dt;
+  if (g > 0.0)  // positive root of g dt^2 + v dt - reach = 0, written to avoid cancellation
+    dt = 2.0 * reach / (v + std::sqrt(v * v + 4.0 * g * reach));
+  else
+    dt = v > 0.0 ? reach / v : max_dt;
+  return std::min(dt, max_dt);
+}
+
+double next_substep(double remaining, double cfl_dt) {
+  if (cfl_dt >= remaining) return remaining;
+  if (2.0 * cfl_dt > remaining) return 0.5 * remaining;
+  return cfl_dt;
+}
+
+}  // namespace tide

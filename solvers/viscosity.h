@@ -1,0 +1,43 @@
+#pragma once
+// Implicit viscosity: one backward-Euler step of du/dt = nu * laplacian(u), nu = mu / rho, for
+// each velocity component on its own faces (the seed's GridBackwardEulerDiffusionSolver; Bridson
+// 2nd ed. Sec. 10.2 "decoupled" form):
+//   (1 + sum_k c_k) u_f - sum_{k unknown} c_k u_k = u_f^old + sum_{k solid} c_k u_solid,
+//   c_k = dt * nu / |x_f - x_k|^2,
+// over the unknown faces: open faces (fluid fraction > 0) next to a fluid cell. Neighbours are
+// the same-axis faces: unknown ones couple; faces closed by a solid are Dirichlet at the solid's
+// velocity (0, static solids); neighbours in air are free (zero normal derivative, the traction-
+// free surface approximation). Where a face has no neighbour because a domain wall is there (the
+// tangential component next to a wall), the wall is no-slip (ghost value -u_f at half a spacing:
+// 2 c_k on the diagonal) when `no_slip_walls`, else free slip. The matrix is symmetric with
+// diagonal >= 1: SPD for any dt, so the step is unconditionally stable.
+// Built and solved only when mu > 0.
+
+#include "grids/grid.h"
+#include "grids/solid_geometry.h"
+#include "solvers/linear_solver.h"
+
+namespace tide {
+
+struct ViscosityParams {
+  double viscosity = 0.0;  // dynamic mu [Pa*s]
+  double density = 1000.0;  // [kg/m^3]
+  bool no_slip_walls = false;
+};
+
+struct ViscositySystem {
+  SparseMatrix matrix;
+  Eigen::VectorXd rhs;
+  std::vector<FaceId> row_face;
+};
+
+ViscositySystem assemble_viscosity_system(const Grid& grid, const SolidGeometry& solids,
+                                          const CellField& liquid_phi,
+                                          const FaceField& face_velocity, double dt,
+                                          const ViscosityParams& params);
+
+SolveReport apply_viscosity(const Grid& grid, const SolidGeometry& solids,
+                            const CellField& liquid_phi, double dt, const ViscosityParams& params,
+                            LinearSolver& solver, FaceField& face_velocity);
+
+}  // namespace tide

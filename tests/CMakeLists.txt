@@ -1,0 +1,44 @@
+include(GoogleTest)
+
+# One test executable per source folder; every TEST becomes a CTest test.
+# Tests whose name contains "Slow" get the CTest label "slow" and are left out of the default
+# suite (run them with `ctest -L slow`).
+function(tide_test_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE tide_app GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE TIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} TEST_FILTER "-*Slow*" DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "default")
+  gtest_discover_tests(${name} TEST_FILTER "*Slow*" TEST_PREFIX "slow." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "slow")
+endfunction()
+
+tide_test_executable(tide_core_tests
+  core/shapes_test.cpp
+  core/point_hash_grid_test.cpp
+  core/particle_seeding_test.cpp
+)
+tide_test_executable(tide_grids_tests
+  grids/grid_conformance_test.cpp
+  grids/mac_grid_test.cpp
+)
+tide_test_executable(tide_transfer_tests
+  transfer/transfer_test.cpp
+  transfer/advect_particles_test.cpp
+)
+tide_test_executable(tide_solvers_tests
+  solvers/pressure_projection_test.cpp
+  solvers/viscosity_test.cpp
+  solvers/solid_boundary_test.cpp
+  solvers/extrapolation_test.cpp
+  solvers/liquid_level_set_test.cpp
+)
+tide_test_executable(tide_apps_tests
+  apps/scene_config_test.cpp
+  apps/output_files_test.cpp
+  apps/cli_test.cpp
+)
+tide_test_executable(tide_scene_tests
+  scenes/hydrostatic_test.cpp
+  scenes/seed_scenes_test.cpp
+)

@@ -1,0 +1,576 @@
+// Tests of apps/scene_config: defaults, every key, overrides, the resolved-YAML round trip, the
+// schema text, and one test per kind of bad input (each error names file, line and key path).
+
+#include "apps/scene_config.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "solvers/linear_solver_registry.h"
+
+namespace tide {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SceneConfigTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("tide_scene_config_test_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& text, const std::string& name = "scene.yaml") const {
+    const fs::path file = dir_ / name;
+    std::ofstream(file) << text;
+    return file;
+  }
+
+  // The InputError message of loading `file` (a test failure if it loads).
+  static std::string error_of(const fs::path& file,
+                              const std::vector<std::string>& overrides = {}) {
+    try {
+      load_scene_config(file, overrides);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "expected InputError loading " << file;
+    return "";
+  }
+
+  // Writes `text`, loads it and checks the error names the file, line and key path.
+  void expect_error(const std::string& text, int line, const std::string& key_path,
+                    const std::string& expected_part) const {
+    const fs::path file = write(text);
+    const std::string message = error_of(file);
+    const std::string location = file.string() + ":" + std::to_string(line) + ":";
+    EXPECT_EQ(message.rfind(location, 0), 0u) << "message: " << message;
+    EXPECT_NE(message.find(": " + key_path + ": "), std::string::npos) << "message: " << message;
+    EXPECT_NE(message.find(expected_part), std::string::npos) << "message: " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+  }
+
+  fs::path dir_;
+};
+
+void expect_same_shape(const Shape& a, const Shape& b) {
+  ASSERT_EQ(a.kind(), b.kind());
+  EXPECT_EQ(a.is_inverted(), b.is_inverted());
+  switch (a.kind()) {
+    case Shape::Kind::kBox:
+      EXPECT_EQ(a.box_min(), b.box_min());
+      EXPECT_EQ(a.box_max(), b.box_max());
+      break;
+    case Shape::Kind::kCircle:
+      EXPECT_EQ(a.center(), b.center());
+      EXPECT_EQ(a.radius(), b.radius());
+      break;
+    case Shape::Kind::kPolygon:
+      EXPECT_EQ(a.vertices(), b.vertices());
+      break;
+    default:
+      ASSERT_EQ(a.parts().size(), b.parts().size());
+      for (std::size_t i = 0; i < a.parts().size(); ++i)
+        expect_same_shape(a.parts()[i], b.parts()[i]);
+  }
+  for (double x = -1.0; x <= 3.0; x += 0.137)
+    for (double y = -1.0; y <= 3.0; y += 0.173)
+      EXPECT_EQ(a.signed_distance(Vec2(x, y)), b.signed_distance(Vec2(x, y))) << x << ", " << y;
+}
+
+void expect_same_solver(const LinearSolverConfig& a, const LinearSolverConfig& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.tolerance, b.tolerance);
+  EXPECT_EQ(a.max_iterations, b.max_iterations);
+  EXPECT_EQ(a.on_nonconvergence, b.on_nonconvergence);
+}
+
+// Every field except `source`, exactly.
+void expect_same_config(const SceneConfig& a, const SceneConfig& b) {
+  EXPECT_EQ(a.grid.type, b.grid.type);
+  EXPECT_EQ(a.grid.domain.min, b.grid.domain.min);
+  EXPECT_EQ(a.grid.domain.max, b.grid.domain.max);
+  EXPECT_EQ(a.grid.resolution, b.grid.resolution);
+  EXPECT_EQ(a.step.gravity, b.step.gravity);
+  EXPECT_EQ(a.step.density, b.step.density);
+  EXPECT_EQ(a.step.viscosity, b.step.viscosity);
+  EXPECT_EQ(a.step.transfer, b.step.transfer);
+  EXPECT_EQ(a.step.flip_ratio, b.step.flip_ratio);
+  EXPECT_EQ(a.step.friction, b.step.friction);
+  EXPECT_EQ(a.step.min_surface_fraction, b.step.min_surface_fraction);
+  EXPECT_EQ(a.step.extrapolation_layers, b.step.extrapolation_layers);
+  expect_same_solver(a.step.pressure_solver, b.step.pressure_solver);
+  expect_same_solver(a.step.viscosity_solver, b.step.viscosity_solver);
+  EXPECT_EQ(a.time.fps, b.time.fps);
+  EXPECT_EQ(a.time.frames, b.time.frames);
+  EXPECT_EQ(a.time.cfl, b.time.cfl);
+  EXPECT_EQ(a.time.max_substeps, b.time.max_substeps);
+  EXPECT_EQ(a.particles.per_cell, b.particles.per_cell);
+  EXPECT_EQ(a.particles.pattern, b.particles.pattern);
+  EXPECT_EQ(a.particles.seed, b.particles.seed);
+  EXPECT_EQ(a.threads, b.threads);
+  EXPECT_EQ(a.output.dir, b.output.dir);
+  EXPECT_EQ(a.output.every, b.output.every);
+  EXPECT_EQ(a.output.particle_format, b.output.particle_format);
+  ASSERT_EQ(a.fluid_regions.size(), b.fluid_regions.size());
+  for (std::size_t i = 0; i < a.fluid_regions.size(); ++i) {
+    SCOPED_TRACE("fluid_regions[" + std::to_string(i) + "]");
+    EXPECT_EQ(a.fluid_regions[i].velocity, b.fluid_regions[i].velocity);
+    expect_same_shape(a.fluid_regions[i].shape, b.fluid_regions[i].shape);
+  }
+  ASSERT_EQ(a.colliders.size(), b.colliders.size());
+  for (std::size_t i = 0; i < a.colliders.size(); ++i) {
+    SCOPED_TRACE("colliders[" + std::to_string(i) + "]");
+    expect_same_shape(a.colliders[i], b.colliders[i]);
+  }
+}
+
+// --- Defaults, values, overrides ------------------------------------------------------------
+
+TEST_F(SceneConfigTest, EmptyFileKeepsEveryStructDefault) {
+  const SceneConfig config = load_scene_config(write(""));
+  expect_same_config(config, SceneConfig{});
+  EXPECT_EQ(config.source, dir_ / "scene.yaml");
+}
+
+TEST_F(SceneConfigTest, AbsentKeysKeepTheirDefaults) {
+  const SceneConfig config = load_scene_config(
+      write("fluid:\n  viscosity: 0.25\nsolver:\n  pressure:\n    tolerance: 1.0e-8\n"
+            "domain: {}\nboundary:\n"));
+  SceneConfig expected;
+  expected.step.viscosity = 0.25;
+  expected.step.pressure_solver.tolerance = 1e-8;
+  expect_same_config(config, expected);
+}
+
+TEST_F(SceneConfigTest, ReadsEveryKey) {
+  const SceneConfig c = load_scene_config(
+      write(R"(domain: { size: [2.0, 1.5], origin: [-1, 0.5], resolution: [200, 150], grid: mac }
+gravity: [0.5, -9.8]
+fluid: { density: 1.0, viscosity: 0.1 }
+time: { fps: 30, frames: 12, cfl: 2.5, max_substeps: 40 }
+method: { transfer: flip, flip_ratio: 0.95 }
+solver:
+  pressure: { linear_solver: iccg, tolerance: 1e-5, max_iterations: 300, on_nonconvergence: fail, min_surface_fraction: 0.05 }
+  viscosity: { linear_solver: cg, tolerance: 1e-4, max_iterations: 77, on_nonconvergence: fail }
+  extrapolation: { layers: 5 }
+boundary: { friction: .inf }
+particles: { per_cell: 9, seed: 42, seeding: lattice }
+threads: 3
+fluid_regions:
+  - { box: { min: [-1, 0.5], max: [0, 1] }, velocity: [1, -2] }
+  - { circle: { center: [0.5, 1.0], radius: 0.25 } }
+colliders:
+  - { box: { min: [-1, 0.5], max: [1, 2] }, invert: true }
+output: { dir: out/every_key, every: 2, particle_format: csv }
+)"));
+  EXPECT_EQ(c.grid.domain.min, Vec2(-1.0, 0.5));
+  EXPECT_EQ(c.grid.domain.max, Vec2(1.0, 2.0));
+  EXPECT_EQ(c.grid.resolution, (std::array<Index, 2>{200, 150}));
+  EXPECT_EQ(c.grid.type, "mac");
+  EXPECT_EQ(c.step.gravity, Vec2(0.5, -9.8));
+  EXPECT_EQ(c.step.density, 1.0);
+  EXPECT_EQ(c.step.viscosity, 0.1);
+  EXPECT_EQ(c.time.fps, 30.0);
+  EXPECT_EQ(c.time.frames, 12);
+  EXPECT_EQ(c.time.cfl, 2.5);
+  EXPECT_EQ(c.time.max_substeps, 40);
+  EXPECT_EQ(c.step.transfer, TransferScheme::kFlip);
+  EXPECT_EQ(c.step.flip_ratio, 0.95);
+  EXPECT_EQ(c.step.pressure_solver.name, "iccg");
+  EXPECT_EQ(c.step.pressure_solver.tolerance, 1e-5);
+  EXPECT_EQ(c.step.pressure_solver.max_iterations, 300);
+  EXPECT_EQ(c.step.pressure_solver.on_nonconvergence, NonConvergencePolicy::kFail);
+  EXPECT_EQ(c.step.min_surface_fraction, 0.05);
+  EXPECT_EQ(c.step.viscosity_solver.name, "cg");
+  EXPECT_EQ(c.step.viscosity_solver.tolerance, 1e-4);
+  EXPECT_EQ(c.step.viscosity_solver.max_iterations, 77);
+  EXPECT_EQ(c.step.viscosity_solver.on_nonconvergence, NonConvergencePolicy::kFail);
+  EXPECT_EQ(c.step.extrapolation_layers, 5);
+  EXPECT_EQ(c.step.friction, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(c.particles.per_cell, 9);
+  EXPECT_EQ(c.particles.seed, 42u);
+  EXPECT_EQ(c.particles.pattern, SeedingPattern::kLattice);
+  EXPECT_EQ(c.threads, 3);
+  ASSERT_EQ(c.fluid_regions.size(), 2u);
+  EXPECT_EQ(c.fluid_regions[0].shape.kind(), Shape::Kind::kBox);
+  EXPECT_EQ(c.fluid_regions[0].velocity, Vec2(1.0, -2.0));
+  EXPECT_EQ(c.fluid_regions[1].shape.kind(), Shape::Kind::kCircle);
+  EXPECT_EQ(c.fluid_regions[1].shape.radius(), 0.25);
+  EXPECT_EQ(c.fluid_regions[1].velocity, Vec2::Zero());
+  ASSERT_EQ(c.colliders.size(), 1u);
+  EXPECT_TRUE(c.colliders[0].is_inverted());
+  EXPECT_TRUE(c.colliders[0].contains(Vec2(5.0, 5.0)));
+  EXPECT_EQ(c.output.dir, fs::path("out/every_key"));
+  EXPECT_EQ(c.output.every, 2);
+  EXPECT_EQ(c.output.particle_format, ParticleFormat::kCsv);
+}
+
+TEST_F(SceneConfigTest, PicSetsFlipRatioZeroAndFlipKeepsTheDefault) {
+  EXPECT_EQ(load_scene_config(write("method: {transfer: pic}\n")).step.flip_ratio, 0.0);
+  EXPECT_EQ(load_scene_config(write("method: {transfer: pic, flip_ratio: 0}\n")).step.flip_ratio,
+            0.0);
+  EXPECT_EQ(load_scene_config(write("method: {transfer: flip}\n")).step.flip_ratio,
+            StepParams{}.flip_ratio);
+}
+
+TEST_F(SceneConfigTest, OverridesApplyInOrderAndTakePrecedence) {
+  const fs::path file = write(
+      "fluid: {viscosity: 0.1, density: 2.0}\nmethod: {transfer: flip}\n"
+      "fluid_regions: [{box: {min: [0, 0], max: [0.5, 0.5]}}]\n");
+  const SceneConfig c = load_scene_config(
+      file, {"fluid.viscosity=0.2", "domain.resolution=[128,128]", "fluid.viscosity=0.05",
+             "method.transfer=pic", "solver.pressure.linear_solver=iccg", "time.fps = 30",
+             "fluid_regions=[{circle: {center: [0.5, 0.5], radius: 0.2}, velocity: [0, 1]}]",
+             "output.dir=out/x=y"});
+  EXPECT_EQ(c.step.viscosity, 0.05);  // the last override wins over the earlier one and the file
+  EXPECT_EQ(c.step.density, 2.0);     // the rest of the file's map is kept
+  EXPECT_EQ(c.grid.resolution, (std::array<Index, 2>{128, 128}));
+  EXPECT_EQ(c.step.transfer, TransferScheme::kPic);
+  EXPECT_EQ(c.step.flip_ratio, 0.0);
+  EXPECT_EQ(c.step.pressure_solver.name, "iccg");  // the intermediate maps were created
+  EXPECT_EQ(c.step.viscosity_solver.name, LinearSolverConfig{}.name);
+  EXPECT_EQ(c.time.fps, 30.0);
+  ASSERT_EQ(c.fluid_regions.size(), 1u);
+  EXPECT_EQ(c.fluid_regions[0].shape.kind(), Shape::Kind::kCircle);
+  EXPECT_EQ(c.fluid_regions[0].velocity, Vec2(0.0, 1.0));
+  EXPECT_EQ(c.output.dir, fs::path("out/x=y"));  // split at the first '='
+}
+
+TEST_F(SceneConfigTest, OverrideCanReplaceAWholeSection) {
+  const SceneConfig c =
+      load_scene_config(write("time: {fps: 24, frames: 3}\n"), {"time={frames: 7}", "time.cfl=3"});
+  EXPECT_EQ(c.time.frames, 7);
+  EXPECT_EQ(c.time.fps, TimeParams{}.fps);  // the whole map was replaced
+  EXPECT_EQ(c.time.cfl, 3.0);
+}
+
+// --- Round trip -----------------------------------------------------------------------------
+
+TEST_F(SceneConfigTest, ResolvedYamlRoundTripsEveryShapeKindExactly) {
+  const fs::path file =
+      write(R"(domain: { size: [0.7, 1.1], origin: [0.1, -0.3], resolution: [70, 110], grid: mac }
+gravity: [0.1, -9.80665]
+fluid: { density: 998.2071, viscosity: 0.0010016 }
+time: { fps: 59.94, frames: 3, cfl: 0.3333333333333333, max_substeps: 17 }
+method: { transfer: flip, flip_ratio: 0.97 }
+solver:
+  pressure: { linear_solver: iccg, tolerance: 1.0e-9, max_iterations: 4321, on_nonconvergence: fail, min_surface_fraction: 0.001 }
+  viscosity: { tolerance: 3e-7, max_iterations: 12 }
+  extrapolation: { layers: 4 }
+boundary: { friction: .inf }
+particles: { per_cell: 16, seed: 123456789012, seeding: lattice }
+threads: 2
+fluid_regions:
+  - { box: { min: [0.1, -0.3], max: [0.4, 0.2] }, velocity: [0.1, -0.7] }
+  - { circle: { center: [0.5, 0.5], radius: 0.123456789 } }
+  - { polygon: { vertices: [[0.2, 0.1], [0.6, 0.15], [0.45, 0.6], [0.3, 0.3]] } }
+  - { union: [ { box: { min: [0.1, 0.6], max: [0.3, 0.7] } }, { circle: { center: [0.6, 0.7], radius: 0.05 } } ] }
+  - intersection:
+      - { circle: { center: [0.4, 0.4], radius: 0.3 } }
+      - { box: { min: [0.3, 0.3], max: [0.9, 0.9] } }
+    velocity: [0, 2.5]
+  - { difference: [ { box: { min: [0.1, -0.3], max: [0.8, 0.0] } }, { circle: { center: [0.45, -0.15], radius: 0.1 } }, { polygon: { vertices: [[0.1, -0.3], [0.2, -0.3], [0.1, -0.2]] } } ] }
+colliders:
+  - { box: { min: [0.1, -0.3], max: [0.8, 0.8] }, invert: true }
+  - { circle: { center: [0.6, 0.2], radius: 0.05 }, invert: false }
+  - { polygon: { vertices: [[0.7, 0.0], [0.8, 0.0], [0.75, 0.1]] } }
+  - union:
+      - { difference: [ { circle: { center: [0.3, 0.3], radius: 0.2 } }, { box: { min: [0.25, 0.25], max: [0.35, 0.35] }, invert: true } ] }
+      - { intersection: [ { box: { min: [0.0, 0.0], max: [1.0, 1.0] } }, { circle: { center: [1.0, 1.0], radius: 0.5 }, invert: true } ], invert: true }
+output: { dir: "out/round trip: #1", every: 3, particle_format: none }
+)");
+  const SceneConfig first = load_scene_config(file);
+  ASSERT_EQ(first.fluid_regions.size(), 6u);
+  ASSERT_EQ(first.colliders.size(), 4u);
+
+  const std::string yaml = resolved_scene_yaml(first);
+  const SceneConfig second = load_scene_config(write(yaml, "resolved.yaml"));
+  expect_same_config(first, second);
+  const auto body = [](const std::string& text) { return text.substr(text.find('\n')); };
+  EXPECT_EQ(body(resolved_scene_yaml(second)), body(yaml));  // stable apart from the comment
+
+  // The domain box itself survives origin/size exactly.
+  EXPECT_EQ(second.grid.domain.max, Vec2(0.1 + 0.7, -0.3 + 1.1));
+}
+
+TEST_F(SceneConfigTest, ResolvedYamlOfDefaultsRoundTripsAndNamesEveryKey) {
+  const SceneConfig defaults = load_scene_config(write(""));
+  const std::string yaml = resolved_scene_yaml(defaults);
+  expect_same_config(load_scene_config(write(yaml, "resolved.yaml")), SceneConfig{});
+  for (const char* key : {"size:",
+                          "origin:",
+                          "resolution:",
+                          "grid:",
+                          "gravity:",
+                          "density:",
+                          "viscosity:",
+                          "fps:",
+                          "frames:",
+                          "cfl:",
+                          "max_substeps:",
+                          "transfer:",
+                          "flip_ratio:",
+                          "linear_solver:",
+                          "tolerance:",
+                          "max_iterations:",
+                          "on_nonconvergence:",
+                          "min_surface_fraction:",
+                          "layers:",
+                          "friction:",
+                          "per_cell:",
+                          "seed:",
+                          "seeding:",
+                          "threads:",
+                          "fluid_regions:",
+                          "colliders:",
+                          "dir:",
+                          "every:",
+                          "particle_format:"})
+    EXPECT_NE(yaml.find(key), std::string::npos) << key << " missing from\n" << yaml;
+}
+
+TEST_F(SceneConfigTest, SchemaTextDocumentsEveryKeyAndTheShapeSyntax) {
+  const std::string schema = scene_schema_text();
+  for (const char* key : {"domain.size",
+                          "domain.origin",
+                          "domain.resolution",
+                          "domain.grid",
+                          "gravity",
+                          "fluid.density",
+                          "fluid.viscosity",
+                          "time.fps",
+                          "time.frames",
+                          "time.cfl",
+                          "time.max_substeps",
+                          "method.transfer",
+                          "method.flip_ratio",
+                          "solver.pressure.linear_solver",
+                          "solver.pressure.tolerance",
+                          "solver.pressure.max_iterations",
+                          "solver.pressure.on_nonconvergence",
+                          "solver.pressure.min_surface_fraction",
+                          "solver.viscosity.linear_solver",
+                          "solver.viscosity.tolerance",
+                          "solver.viscosity.max_iterations",
+                          "solver.viscosity.on_nonconvergence",
+                          "solver.extrapolation.layers",
+                          "boundary.friction",
+                          "particles.per_cell",
+                          "particles.seed",
+                          "particles.seeding",
+                          "threads",
+                          "fluid_regions",
+                          "colliders",
+                          "output.dir",
+                          "output.every",
+                          "output.particle_format"})
+    EXPECT_NE(schema.find(std::string("\n") + key + " "), std::string::npos) << key;
+  for (const char* part : {"box:", "circle:", "polygon:", "union:", "intersection:", "difference:",
+                           "invert:", "velocity:", "kg/m^3", "Pa*s", "m/s^2"})
+    EXPECT_NE(schema.find(part), std::string::npos) << part;
+  for (std::string_view name : linear_solver_names())
+    EXPECT_NE(schema.find(std::string(name)), std::string::npos) << name;
+}
+
+// --- Errors ---------------------------------------------------------------------------------
+
+TEST_F(SceneConfigTest, MissingFile) {
+  const fs::path file = dir_ / "no_such_scene.yaml";
+  const std::string message = error_of(file);
+  EXPECT_EQ(message.rfind(file.string() + ": cannot open scene file: ", 0), 0u) << message;
+  EXPECT_NE(message.find("No such file"), std::string::npos) << message;
+}
+
+TEST_F(SceneConfigTest, MalformedYaml) {
+  const fs::path file = write("domain:\n  size: [2.0, 2.0\n  resolution: [10, 10]\n");
+  const std::string message = error_of(file);
+  EXPECT_EQ(message.rfind(file.string() + ":", 0), 0u) << message;
+  EXPECT_NE(message.find("malformed YAML"), std::string::npos) << message;
+  EXPECT_NE(message.find(":3:"), std::string::npos) << message;  // where yaml-cpp notices it
+}
+
+TEST_F(SceneConfigTest, TopLevelMustBeAMap) {
+  const fs::path file = write("- 1\n- 2\n");
+  EXPECT_NE(error_of(file).find("expected a map of: domain"), std::string::npos);
+}
+
+TEST_F(SceneConfigTest, UnknownKeySuggestsTheNearestValidKey) {
+  expect_error("solver:\n  pressure:\n    tolerance: 1e-6\n    tolerence: 1e-7\n", 4,
+               "solver.pressure.tolerence", "unknown key; did you mean 'tolerance'?");
+  expect_error("fluid:\n  densty: 1.0\n", 2, "fluid.densty", "did you mean 'density'?");
+  expect_error("frobnicate: 1\n", 1, "frobnicate", "unknown key; expected one of: domain,");
+}
+
+TEST_F(SceneConfigTest, DuplicateKey) {
+  expect_error("time:\n  fps: 30\n  fps: 60\n", 3, "time.fps", "duplicate key");
+}
+
+TEST_F(SceneConfigTest, WrongTypes) {
+  expect_error("fluid:\n  density: heavy\n", 2, "fluid.density", "got 'heavy'; expected a number");
+  expect_error("fluid:\n  density: \"1.0\"\n", 2, "fluid.density", "expected a number");
+  expect_error("gravity: [0, -9.8, 0]\n", 1, "gravity", "expected a list of 2 numbers");
+  expect_error("gravity: [0, down]\n", 1, "gravity[1]", "expected a number");
+  expect_error("domain:\n  size: 2\n", 2, "domain.size", "expected a list of 2 numbers");
+  expect_error("time: 5\n", 1, "time", "expected a map of: fps, frames, cfl, max_substeps");
+  expect_error("time:\n  frames: 2.0\n", 2, "time.frames", "expected an integer");
+  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.1}, invert: maybe}\n", 2,
+               "colliders[0].invert", "expected true or false");
+  expect_error("fluid_regions: {box: {min: [0, 0], max: [1, 1]}}\n", 1, "fluid_regions",
+               "expected a list of shapes");
+  expect_error("output:\n  dir:\n", 2, "output.dir", "expected a string");
+}
+
+TEST_F(SceneConfigTest, ResolutionMustBePositiveIntegers) {
+  expect_error("domain:\n  size: [2, 2]\n  resolution: [-10, 10]\n", 3, "domain.resolution[0]",
+               "expected an integer >= 1");
+  expect_error("domain:\n  resolution: [10, 0]\n", 2, "domain.resolution[1]",
+               "expected an integer >= 1");
+  expect_error("domain:\n  resolution: [2.5, 10]\n", 2, "domain.resolution[0]",
+               "got '2.5'; expected an integer");
+  expect_error("domain:\n  resolution: [10]\n", 2, "domain.resolution", "a list of 2 integers");
+}
+
+TEST_F(SceneConfigTest, ValuesOutOfRange) {
+  expect_error("time:\n  fps: 60\n  cfl: 0\n", 3, "time.cfl", "expected a number > 0");
+  expect_error("fluid:\n  viscosity: -0.1\n", 2, "fluid.viscosity", "expected a viscosity >= 0");
+  expect_error("fluid:\n  density: -1000\n", 2, "fluid.density", "expected a density > 0");
+  expect_error("domain:\n  size: [2, -1]\n", 2, "domain.size[1]", "expected a size > 0");
+  expect_error("solver:\n  pressure: {tolerance: 1.5}\n", 2, "solver.pressure.tolerance",
+               "expected a number in (0, 1)");
+  expect_error("particles:\n  per_cell: 5\n", 2, "particles.per_cell", "perfect square");
+  expect_error("method:\n  flip_ratio: 1.2\n", 2, "method.flip_ratio", "in [0, 1]");
+  expect_error("boundary:\n  friction: -.inf\n", 2, "boundary.friction", "expected a finite");
+  expect_error("time:\n  fps: .inf\n", 2, "time.fps", "expected a finite number");
+  expect_error("threads: -1\n", 1, "threads", "expected an integer >= 0");
+}
+
+TEST_F(SceneConfigTest, UnknownNames) {
+  expect_error("method:\n  transfer: apic2\n", 2, "method.transfer",
+               "got 'apic2'; expected one of: pic, flip");
+  expect_error("domain:\n  grid: hexagonal\n", 2, "domain.grid", "expected one of: mac");
+  const fs::path file = write("solver:\n  viscosity:\n    linear_solver: gauss_seidel\n");
+  const std::string message = error_of(file);
+  EXPECT_EQ(message.rfind(file.string() + ":3:", 0), 0u) << message;
+  EXPECT_NE(message.find("solver.viscosity.linear_solver: got 'gauss_seidel'; expected one of: "),
+            std::string::npos)
+      << message;
+  for (std::string_view name : linear_solver_names())
+    EXPECT_NE(message.find(std::string(name)), std::string::npos) << message;
+}
+
+TEST_F(SceneConfigTest, ContradictoryTransferSettings) {
+  expect_error("method:\n  transfer: pic\n  flip_ratio: 0.5\n", 3, "method.flip_ratio",
+               "contradicts method.transfer: pic");
+}
+
+TEST_F(SceneConfigTest, BadShapes) {
+  expect_error(
+      "fluid_regions:\n  - {box: {min: [0, 0], max: [1, 1]}}\n"
+      "  - {circle: {center: [1, 1], radius: -0.5}}\n",
+      3, "fluid_regions[1].circle.radius", "expected a radius > 0");
+  expect_error("colliders:\n  - box: {min: [1, 0], max: [0.5, 1]}\n", 2, "colliders[0].box",
+               "expected min < max");
+  expect_error("fluid_regions:\n  - {sphere: {center: [1, 1], radius: 0.5}}\n", 2,
+               "fluid_regions[0].sphere", "unknown key");
+  expect_error("fluid_regions:\n  - {circel: {center: [1, 1], radius: 0.5}}\n", 2,
+               "fluid_regions[0].circel", "did you mean 'circle'?");
+  expect_error(
+      "fluid_regions:\n  - box: {min: [0, 0], max: [1, 1]}\n    circle: {center: [1, 1], "
+      "radius: 0.5}\n",
+      3, "fluid_regions[0].circle", "expected exactly one shape key");
+  expect_error("fluid_regions:\n  - {velocity: [1, 0]}\n", 2, "fluid_regions[0]", "no shape key");
+  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, velocity: [1, 0]}\n", 2,
+               "colliders[0].velocity", "only for fluid_regions");
+  expect_error("fluid_regions:\n  - circle: {center: [1, 1]}\n", 2, "fluid_regions[0].circle",
+               "missing key 'radius'");
+  expect_error("fluid_regions:\n  - polygon: {vertices: [[0, 0], [1, 0]]}\n", 2,
+               "fluid_regions[0].polygon.vertices", "at least 3 vertices");
+  expect_error(
+      "colliders:\n  - union:\n      - {box: {min: [0, 0], max: [1, 1]}}\n"
+      "      - {circle: {center: [1, 1], radius: 0}}\n",
+      4, "colliders[0].union[1].circle.radius", "expected a radius > 0");
+  expect_error("colliders:\n  - difference: [{box: {min: [0, 0], max: [1, 1]}}]\n", 2,
+               "colliders[0].difference", "at least 2 shape(s)");
+  // The factory's own check (collinear vertices), located by the parser.
+  expect_error("fluid_regions:\n  - polygon: {vertices: [[0, 0], [1, 1], [2, 2]]}\n", 2,
+               "fluid_regions[0].polygon", "bad shape: ");
+}
+
+TEST_F(SceneConfigTest, FluidRegionOutsideTheDomain) {
+  expect_error(
+      "domain: {size: [1, 1]}\nfluid_regions:\n  - {box: {min: [0, 0], max: [0.5, 0.5]}}\n"
+      "  - {circle: {center: [3, 3], radius: 0.5}}\n",
+      4, "fluid_regions[1]", "lies outside the domain");
+  // Unbounded (inverted) regions and colliders outside the domain are fine; so is no region.
+  EXPECT_NO_THROW(load_scene_config(
+      write("domain: {size: [1, 1]}\nfluid_regions:\n  - {circle: {center: [3, 3], radius: 0.5}, "
+            "invert: true}\ncolliders:\n  - {circle: {center: [3, 3], radius: 0.5}}\n")));
+  EXPECT_TRUE(load_scene_config(write("fluid_regions: []\n")).fluid_regions.empty());
+}
+
+TEST_F(SceneConfigTest, BadOverrides) {
+  const fs::path file = write("fluid: {viscosity: 0.1}\n");
+  std::string message = error_of(file, {"fluid.viscosity"});
+  EXPECT_EQ(message.rfind("--set fluid.viscosity: malformed override; expected KEY=VALUE", 0), 0u)
+      << message;
+
+  message = error_of(file, {"time.fps=30", "fluid.viscosty=1"});
+  EXPECT_EQ(message.rfind("--set fluid.viscosty=1: fluid.viscosty: unknown key; did you mean "
+                          "'viscosity'?",
+                          0),
+            0u)
+      << message;
+
+  message = error_of(file, {"domain.size.x=3"});
+  EXPECT_EQ(message.rfind("--set domain.size.x=3: ", 0), 0u) << message;
+
+  message = error_of(file, {"=3"});
+  EXPECT_EQ(message.rfind("--set =3: ", 0), 0u) << message;
+
+  message = error_of(file, {"domain.resolution=[1, 2"});
+  EXPECT_EQ(message.rfind("--set domain.resolution=[1, 2: domain.resolution: malformed value", 0),
+            0u)
+      << message;
+
+  // Type and range errors in overridden values name the override, not a line of the file.
+  message = error_of(file, {"fluid.viscosity=-0.05"});
+  EXPECT_EQ(message.rfind("--set fluid.viscosity=-0.05: fluid.viscosity: ", 0), 0u) << message;
+  EXPECT_NE(message.find("expected a viscosity >= 0"), std::string::npos) << message;
+
+  message = error_of(file, {"domain.resolution=[128, 2.5]"});
+  EXPECT_EQ(message.rfind("--set domain.resolution=[128, 2.5]: domain.resolution[1]: ", 0), 0u)
+      << message;
+
+  message = error_of(file, {"fluid_regions=[{circle: {center: [0.5, 0.5], radius: -1}}]"});
+  EXPECT_NE(message.find("--set fluid_regions=[{circle: {center: [0.5, 0.5], radius: -1}}]: "
+                         "fluid_regions[0].circle.radius: "),
+            std::string::npos)
+      << message;
+
+  // A later override of the same key replaces the bad one.
+  EXPECT_EQ(load_scene_config(file, {"fluid.viscosity=abc", "fluid.viscosity=0.3"}).step.viscosity,
+            0.3);
+}
+
+TEST_F(SceneConfigTest, ErrorsInTheFileStillNameTheFileBesideOverrides) {
+  const fs::path file = write("fluid:\n  viscosity: 0.1\n  density: -1\n");
+  const std::string message = error_of(file, {"fluid.viscosity=0.2"});
+  EXPECT_EQ(message.rfind(file.string() + ":3:", 0), 0u) << message;
+  EXPECT_NE(message.find("fluid.density"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace tide

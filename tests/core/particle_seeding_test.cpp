@@ -1,0 +1,261 @@
+#include "core/particle_seeding.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <numbers>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+
+namespace tide {
+namespace {
+
+Particles seed(const Box2& domain, double h, const std::vector<FluidRegion>& regions,
+               const std::vector<Shape>& colliders, const SeedingParams& params) {
+  Particles particles;
+  seed_particles(domain, Vec2(h, h), regions, colliders, params, particles);
+  return particles;
+}
+
+std::set<std::pair<double, double>> position_set(const Particles& p) {
+  std::set<std::pair<double, double>> set;
+  for (const Vec2& x : p.position) set.emplace(x.x(), x.y());
+  return set;
+}
+
+const Box2 kUnitDomain{{0.0, 0.0}, {1.0, 1.0}};
+
+TEST(SeedParticles, LatticeCountInABoxIsCellsTimesPerCell) {
+  // The dam-break block: 0.51 m square at h = 0.01 m is 51 x 51 cells.
+  const Box2 domain{{0.0, 0.0}, {2.0, 2.0}};
+  const std::vector<FluidRegion> regions = {{Shape::box({0.0, 0.0}, {0.51, 0.51})}};
+  const Particles p =
+      seed(domain, 0.01, regions, {}, {.per_cell = 4, .pattern = SeedingPattern::kLattice});
+  EXPECT_EQ(p.size(), 10404u);
+  EXPECT_EQ(p.velocity.size(), p.size());
+}
+
+TEST(SeedParticles, LatticePointsAreStratumCentresInRowMajorOrder) {
+  const std::vector<FluidRegion> regions = {{Shape::box({0.0, 0.0}, {1.0, 1.0})}};
+  const Particles p =
+      seed(kUnitDomain, 0.5, regions, {}, {.per_cell = 4, .pattern = SeedingPattern::kLattice});
+  // Cells row-major (y outer, x inner), then the 2 x 2 strata of each cell row-major.
+  const std::vector<Vec2> expected = {
+      {0.125, 0.125}, {0.375, 0.125}, {0.125, 0.375}, {0.375, 0.375},  // cell (0, 0)
+      {0.625, 0.125}, {0.875, 0.125}, {0.625, 0.375}, {0.875, 0.375},  // cell (1, 0)
+      {0.125, 0.625}, {0.375, 0.625}, {0.125, 0.875}, {0.375, 0.875},  // cell (0, 1)
+      {0.625, 0.625}, {0.875, 0.625}, {0.625, 0.875}, {0.875, 0.875},  // cell (1, 1)
+  };
+  ASSERT_EQ(p.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_EQ(p.position[k], expected[k]) << k;
+}
+
+TEST(SeedParticles, LatticeIsAnchoredAtTheDomainMinimum) {
+  const Box2 domain{{-0.25, 0.125}, {0.75, 1.125}};
+  const std::vector<FluidRegion> regions = {{Shape::box({-10.0, -10.0}, {10.0, 10.0})}};
+  const Particles p =
+      seed(domain, 0.25, regions, {}, {.per_cell = 1, .pattern = SeedingPattern::kLattice});
+  ASSERT_EQ(p.size(), 16u);
+  EXPECT_EQ(p.position.front(), Vec2(-0.125, 0.25));
+  EXPECT_EQ(p.position.back(), Vec2(0.625, 1.0));
+}
+
+TEST(SeedParticles, EveryCellOfAFullBoxHoldsExactlyPerCellParticlesOnePerStratum) {
+  // Power-of-two sizes keep the cell arithmetic exact, so cell membership is unambiguous.
+  const double h = 0.125;
+  const Box2 domain{{0.0, 0.0}, {2.0, 2.0}};
+  const std::vector<FluidRegion> regions = {{Shape::box({0.25, 0.5}, {1.5, 1.25})}};
+  for (std::uint64_t s : {1u, 2u, 99u}) {
+    const Particles p = seed(domain, h, regions, {}, {.per_cell = 9, .seed = s});
+    ASSERT_EQ(p.size(), 10u * 6u * 9u);
+    std::map<std::pair<int, int>, int> per_stratum;
+    std::map<std::pair<int, int>, int> per_cell;
+    for (const Vec2& x : p.position) {
+      ++per_cell[{static_cast<int>(std::floor(x.x() / h)),
+                  static_cast<int>(std::floor(x.y() / h))}];
+      ++per_stratum[{static_cast<int>(std::floor(x.x() / (h / 3.0))),
+                     static_cast<int>(std::floor(x.y() / (h / 3.0)))}];
+    }
+    EXPECT_EQ(per_cell.size(), 60u);
+    for (const auto& [cell, count] : per_cell) {
+      EXPECT_GE(cell.first, 2);
+      EXPECT_LT(cell.first, 12);
+      EXPECT_GE(cell.second, 4);
+      EXPECT_LT(cell.second, 10);
+      EXPECT_EQ(count, 9);
+    }
+    EXPECT_EQ(per_stratum.size(), 540u);
+  }
+}
+
+TEST(SeedParticles, JitterIsDeterministicForASeedAndDiffersForAnother) {
+  const std::vector<FluidRegion> regions = {{Shape::circle({0.5, 0.5}, 0.3)}};
+  const Particles a = seed(kUnitDomain, 0.02, regions, {}, {.per_cell = 4, .seed = 7});
+  const Particles b = seed(kUnitDomain, 0.02, regions, {}, {.per_cell = 4, .seed = 7});
+  const Particles c = seed(kUnitDomain, 0.02, regions, {}, {.per_cell = 4, .seed = 8});
+  ASSERT_GT(a.size(), 0u);
+  EXPECT_EQ(a.position, b.position);
+  ASSERT_GT(c.size(), 0u);
+  const std::size_t n = std::min(a.size(), c.size());
+  int same = 0;
+  for (std::size_t k = 0; k < n; ++k) same += a.position[k] == c.position[k] ? 1 : 0;
+  EXPECT_EQ(same, 0);
+}
+
+TEST(SeedParticles, JitteredPointsAreNotOnTheLattice) {
+  const std::vector<FluidRegion> regions = {{Shape::box({0.0, 0.0}, {1.0, 1.0})}};
+  const Particles jittered = seed(kUnitDomain, 0.125, regions, {}, {.per_cell = 4});
+  const Particles lattice =
+      seed(kUnitDomain, 0.125, regions, {}, {.per_cell = 4, .pattern = SeedingPattern::kLattice});
+  ASSERT_EQ(jittered.size(), lattice.size());
+  double mean_offset = 0.0;
+  for (std::size_t k = 0; k < lattice.size(); ++k) {
+    const Vec2 d = jittered.position[k] - lattice.position[k];
+    // Same stratum (side h / 2), so at most a quarter cell from its centre on each axis.
+    EXPECT_LE(d.cwiseAbs().maxCoeff(), 0.125 / 4.0);
+    mean_offset += d.norm();
+  }
+  mean_offset /= static_cast<double>(lattice.size());
+  // Uniform in a square of side a: mean distance from its centre is about 0.3826 a.
+  EXPECT_NEAR(mean_offset, 0.3826 * 0.0625, 0.1 * 0.0625);
+}
+
+TEST(SeedParticles, ParticlesAreInsideRegionAndDomainAndOutsideColliders) {
+  const Box2 domain{{0.0, 0.0}, {1.0, 0.8}};
+  // The region pokes out of the domain on the right and top.
+  const Shape region =
+      Shape::union_of({Shape::circle({0.8, 0.6}, 0.35), Shape::box({0.05, 0.05}, {0.4, 0.3})});
+  const std::vector<Shape> colliders = {Shape::circle({0.75, 0.55}, 0.15),
+                                        Shape::box({0.2, 0.0}, {0.3, 0.2})};
+  const std::vector<FluidRegion> regions = {{region}};
+  const Particles free = seed(domain, 0.02, regions, {}, {.per_cell = 4, .seed = 3});
+  const Particles p = seed(domain, 0.02, regions, colliders, {.per_cell = 4, .seed = 3});
+  ASSERT_GT(p.size(), 500u);
+  // The colliders remove their area inside the region (pi 0.15^2 + 0.1 x 0.15 = 0.0857 m^2) worth
+  // of particles, 10^4 per m^2.
+  EXPECT_NEAR(static_cast<double>(free.size() - p.size()), 857.0, 0.05 * 857.0);
+  for (const Vec2& x : p.position) {
+    EXPECT_LT(region.signed_distance(x), 0.0);
+    EXPECT_GT(x.x(), domain.min.x());
+    EXPECT_LT(x.x(), domain.max.x());
+    EXPECT_GT(x.y(), domain.min.y());
+    EXPECT_LT(x.y(), domain.max.y());
+    for (const Shape& c : colliders) EXPECT_GT(c.signed_distance(x), 0.0);
+  }
+}
+
+TEST(SeedParticles, RegionBeyondTheDomainIsClippedToIt) {
+  const std::vector<FluidRegion> regions = {{Shape::box({-1.0, -1.0}, {0.5, 0.5})}};
+  for (SeedingPattern pattern : {SeedingPattern::kLattice, SeedingPattern::kJittered}) {
+    const Particles p = seed(kUnitDomain, 0.125, regions, {}, {.per_cell = 4, .pattern = pattern});
+    EXPECT_EQ(p.size(), 4u * 4u * 4u);
+    for (const Vec2& x : p.position) EXPECT_TRUE(x.x() > 0.0 && x.y() > 0.0);
+  }
+}
+
+TEST(SeedParticles, CircleCountMatchesAreaTimesDensity) {
+  const double h = 0.01;
+  const double r = 0.3;
+  const std::vector<FluidRegion> regions = {{Shape::circle({0.5, 0.45}, r)}};
+  const double expected = std::numbers::pi * r * r * 4.0 / (h * h);  // ~11310
+  for (SeedingPattern pattern : {SeedingPattern::kLattice, SeedingPattern::kJittered}) {
+    const Particles p = seed(kUnitDomain, h, regions, {}, {.per_cell = 4, .pattern = pattern});
+    EXPECT_NEAR(static_cast<double>(p.size()), expected, 0.02 * expected);
+  }
+}
+
+TEST(SeedParticles, CostFollowsTheRegionNotTheDomain) {
+  // 10^10 cells in the domain; only the few around the small circle may be visited.
+  const Box2 domain{{0.0, 0.0}, {1000.0, 1000.0}};
+  const std::vector<FluidRegion> regions = {{Shape::circle({500.0, 500.0}, 0.05)}};
+  const Particles p = seed(domain, 0.01, regions, {}, {.per_cell = 4});
+  const double expected = std::numbers::pi * 0.05 * 0.05 * 4.0 / 1e-4;  // ~314
+  EXPECT_NEAR(static_cast<double>(p.size()), expected, 0.05 * expected);
+}
+
+TEST(SeedParticles, UnboundedRegionFillsTheWholeDomain) {
+  // Everything outside a box: the domain minus its middle 4 x 4 cells.
+  const std::vector<FluidRegion> regions = {{Shape::box({0.25, 0.25}, {0.75, 0.75}).inverted()}};
+  const Particles p =
+      seed(kUnitDomain, 0.125, regions, {}, {.per_cell = 1, .pattern = SeedingPattern::kLattice});
+  EXPECT_EQ(p.size(), 64u - 16u);
+}
+
+TEST(SeedParticles, RegionVelocityIsAssigned) {
+  const std::vector<FluidRegion> regions = {{Shape::circle({0.5, 0.5}, 0.2), Vec2(1.5, -2.0)}};
+  const Particles p = seed(kUnitDomain, 0.05, regions, {}, {.per_cell = 4});
+  ASSERT_GT(p.size(), 0u);
+  ASSERT_EQ(p.velocity.size(), p.size());
+  for (const Vec2& v : p.velocity) EXPECT_EQ(v, Vec2(1.5, -2.0));
+}
+
+TEST(SeedParticles, OverlappingRegionsSeedEachPointOnceWithTheFirstVelocity) {
+  const double h = 0.0625;
+  const std::vector<FluidRegion> regions = {
+      {Shape::box({0.0, 0.0}, {0.5, 0.5}), Vec2(1.0, 0.0)},
+      {Shape::box({0.25, 0.0}, {0.75, 0.5}), Vec2(0.0, 1.0)},
+  };
+  for (SeedingPattern pattern : {SeedingPattern::kLattice, SeedingPattern::kJittered}) {
+    const Particles p = seed(kUnitDomain, h, regions, {}, {.per_cell = 4, .pattern = pattern});
+    // Union 0.75 x 0.5 m = 12 x 8 cells; the first box alone 8 x 8.
+    ASSERT_EQ(p.size(), 12u * 8u * 4u);
+    EXPECT_EQ(position_set(p).size(), p.size());  // no duplicates
+    std::size_t first = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const bool in_first = p.position[k].x() < 0.5;
+      EXPECT_EQ(p.velocity[k], in_first ? Vec2(1.0, 0.0) : Vec2(0.0, 1.0));
+      first += in_first ? 1 : 0;
+    }
+    EXPECT_EQ(first, 8u * 8u * 4u);
+  }
+}
+
+TEST(SeedParticles, AppendsToExistingParticles) {
+  Particles p;
+  p.push_back(Vec2(9.0, 9.0), Vec2(1.0, 1.0));
+  const std::vector<FluidRegion> regions = {{Shape::box({0.0, 0.0}, {0.5, 0.5})}};
+  seed_particles(kUnitDomain, Vec2(0.125, 0.125), regions, {},
+                 {.per_cell = 1, .pattern = SeedingPattern::kLattice}, p);
+  ASSERT_EQ(p.size(), 1u + 16u);
+  EXPECT_EQ(p.position.front(), Vec2(9.0, 9.0));
+  EXPECT_EQ(p.velocity.front(), Vec2(1.0, 1.0));
+  EXPECT_EQ(p.position[1], Vec2(0.0625, 0.0625));
+}
+
+TEST(SeedParticles, NoRegionsSeedNothing) {
+  EXPECT_EQ(seed(kUnitDomain, 0.1, {}, {}, {}).size(), 0u);
+}
+
+TEST(SeedParticles, PerCellThatIsNotAPositivePerfectSquareThrowsInputError) {
+  const std::vector<FluidRegion> regions = {{Shape::box({0.0, 0.0}, {0.5, 0.5})}};
+  for (int per_cell : {3, 0, -4, 2, 8, 15}) {
+    try {
+      seed(kUnitDomain, 0.1, regions, {}, {.per_cell = per_cell});
+      ADD_FAILURE() << "per_cell " << per_cell << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("particles.per_cell"), std::string::npos) << e.what();
+    }
+  }
+  for (int per_cell : {1, 4, 9, 16, 25}) {
+    const Particles p = seed(kUnitDomain, 0.125, regions, {}, {.per_cell = per_cell});
+    EXPECT_EQ(p.size(), 16u * static_cast<std::size_t>(per_cell));
+  }
+}
+
+TEST(SeedParticles, NonPositiveCellSizeThrowsInputError) {
+  const std::vector<FluidRegion> regions = {{Shape::box({0.0, 0.0}, {0.5, 0.5})}};
+  Particles p;
+  EXPECT_THROW(seed_particles(kUnitDomain, Vec2(0.0, 0.1), regions, {}, {}, p), InputError);
+  EXPECT_THROW(seed_particles(kUnitDomain, Vec2(0.1, -0.1), regions, {}, {}, p), InputError);
+  EXPECT_TRUE(p.empty());
+}
+
+}  // namespace
+}  // namespace tide

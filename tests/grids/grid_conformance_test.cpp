@@ -1,0 +1,187 @@
+// The conformance suite every registered grid type runs (INSTANTIATE over grid_type_names(), so a
+// newly registered type is tested automatically). A type whose operations are not implemented
+// yet is reported as skipped, naming the operation.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <set>
+
+#include "core/error.h"
+#include "grids/grid_factory.h"
+
+namespace tide {
+namespace {
+
+class GridConformance : public ::testing::TestWithParam<std::string_view> {
+ protected:
+  void SetUp() override {
+    GridConfig config;
+    config.type = std::string(GetParam());
+    config.domain = Box2{Vec2(-0.5, 0.25), Vec2(1.5, 1.25)};
+    config.resolution = {16, 8};
+    grid_ = make_grid(config);
+    try {
+      (void)grid_->num_cells();
+    } catch (const NotImplementedError& e) {
+      GTEST_SKIP() << e.what();
+    }
+  }
+  std::vector<Vec2> random_points(int n, double inset) const {
+    std::mt19937 rng(7);
+    const Box2 b = grid_->domain();
+    std::uniform_real_distribution<double> ux(b.min.x() + inset, b.max.x() - inset);
+    std::uniform_real_distribution<double> uy(b.min.y() + inset, b.max.y() - inset);
+    std::vector<Vec2> pts;
+    for (int i = 0; i < n; ++i) pts.emplace_back(ux(rng), uy(rng));
+    return pts;
+  }
+  std::unique_ptr<Grid> grid_;
+};
+
+TEST_P(GridConformance, LocateOfCellCenterIsTheCell) {
+  for (CellId c = 0; c < grid_->num_cells(); ++c) EXPECT_EQ(grid_->locate(grid_->cell_center(c)), c);
+}
+
+TEST_P(GridConformance, CellVolumesTileTheDomain) {
+  double total = 0.0;
+  for (CellId c = 0; c < grid_->num_cells(); ++c) total += grid_->cell_volume(c);
+  const Vec2 size = grid_->domain().size();
+  EXPECT_NEAR(total, size.x() * size.y(), 1e-12);
+}
+
+TEST_P(GridConformance, FaceCellsAndCellFacesAgree) {
+  for (CellId c = 0; c < grid_->num_cells(); ++c) {
+    for (const CellFace& cf : grid_->cell_faces(c)) {
+      const auto cells = grid_->face_cells(cf.face);
+      // sign +1: the face normal (+axis) points out of c, so c is on the minus side.
+      EXPECT_EQ(cells[cf.sign > 0 ? 0 : 1], c);
+    }
+  }
+  for (FaceId f = 0; f < grid_->num_faces(); ++f) {
+    const auto cells = grid_->face_cells(f);
+    EXPECT_FALSE(cells[0] == kNoCell && cells[1] == kNoCell);
+    const Vec2 x = grid_->face_center(f);
+    const int a = axis_index(grid_->face_axis(f));
+    if (cells[0] != kNoCell) EXPECT_LT(grid_->cell_center(cells[0])[a], x[a]);
+    if (cells[1] != kNoCell) EXPECT_GT(grid_->cell_center(cells[1])[a], x[a]);
+    if (cells[0] != kNoCell && cells[1] != kNoCell)
+      EXPECT_NEAR((grid_->cell_center(cells[1]) - grid_->cell_center(cells[0])).norm(),
+                  grid_->face_cell_distance(f), 1e-12);
+  }
+}
+
+TEST_P(GridConformance, DivergenceOfConstantFieldIsZeroAndOfIdentityIsTwo) {
+  // u = (a, b) constant and u = (x, y): flux divergence per cell is 0 and 2 exactly.
+  FaceField constant(grid_->num_faces()), identity(grid_->num_faces());
+  for (FaceId f = 0; f < grid_->num_faces(); ++f) {
+    const int a = axis_index(grid_->face_axis(f));
+    constant[f] = a == 0 ? 0.7 : -1.3;
+    identity[f] = grid_->face_center(f)[a];
+  }
+  for (CellId c = 0; c < grid_->num_cells(); ++c) {
+    double d0 = 0.0, d1 = 0.0;
+    for (const CellFace& cf : grid_->cell_faces(c)) {
+      d0 += cf.sign * constant[cf.face] * grid_->face_area(cf.face);
+      d1 += cf.sign * identity[cf.face] * grid_->face_area(cf.face);
+    }
+    EXPECT_NEAR(d0 / grid_->cell_volume(c), 0.0, 1e-12);
+    EXPECT_NEAR(d1 / grid_->cell_volume(c), 2.0, 1e-10);
+  }
+}
+
+TEST_P(GridConformance, FaceStencilReproducesLinearFieldsInside) {
+  auto field = [](const Vec2& x, int a) { return a == 0 ? 0.3 + 2.0 * x.x() - 1.5 * x.y()
+                                                        : -0.2 + 0.5 * x.x() + 3.0 * x.y(); };
+  FaceField u(grid_->num_faces());
+  for (FaceId f = 0; f < grid_->num_faces(); ++f)
+    u[f] = field(grid_->face_center(f), axis_index(grid_->face_axis(f)));
+  // Inside the hull of the samples of both components: half a cell from the walls.
+  for (const Vec2& x : random_points(500, 0.5 * grid_->min_cell_size() + 1e-9)) {
+    for (int a = 0; a < 2; ++a) {
+      const Stencil s = grid_->face_stencil(static_cast<Axis>(a), x);
+      double wsum = 0.0;
+      for (int k = 0; k < s.count; ++k) {
+        wsum += s.weight[k];
+        EXPECT_EQ(axis_index(grid_->face_axis(s.id[k])), a);
+      }
+      EXPECT_NEAR(wsum, 1.0, 1e-12);
+      EXPECT_NEAR(s.apply(u), field(x, a), 1e-12);
+    }
+  }
+}
+
+TEST_P(GridConformance, CellAndNodeStencilsReproduceLinearFields) {
+  auto field = [](const Vec2& x) { return 1.0 - 0.25 * x.x() + 4.0 * x.y(); };
+  CellField cells(grid_->num_cells());
+  for (CellId c = 0; c < grid_->num_cells(); ++c) cells[c] = field(grid_->cell_center(c));
+  NodeField nodes(grid_->num_nodes());
+  for (NodeId n = 0; n < grid_->num_nodes(); ++n) nodes[n] = field(grid_->node_position(n));
+  for (const Vec2& x : random_points(500, 0.5 * grid_->min_cell_size() + 1e-9)) {
+    EXPECT_NEAR(grid_->cell_stencil(x).apply(cells), field(x), 1e-12);
+    EXPECT_NEAR(grid_->node_stencil(x).apply(nodes), field(x), 1e-12);
+  }
+}
+
+TEST_P(GridConformance, FaceNodesAreTheFaceEnds) {
+  for (FaceId f = 0; f < grid_->num_faces(); ++f) {
+    const auto ends = grid_->face_nodes(f);
+    const Vec2 a = grid_->node_position(ends[0]), b = grid_->node_position(ends[1]);
+    EXPECT_NEAR(((a + b) / 2 - grid_->face_center(f)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((b - a).norm(), grid_->face_area(f), 1e-12);
+    // The segment is perpendicular to the face normal.
+    EXPECT_NEAR((b - a)[axis_index(grid_->face_axis(f))], 0.0, 1e-12);
+  }
+}
+
+TEST_P(GridConformance, FaceNeighborsShareTheAxisAndAreSymmetric) {
+  for (FaceId f = 0; f < grid_->num_faces(); ++f) {
+    for (FaceId n : grid_->face_neighbors(f)) {
+      EXPECT_EQ(grid_->face_axis(n), grid_->face_axis(f));
+      const auto back = grid_->face_neighbors(n);
+      EXPECT_NE(std::find(back.begin(), back.end(), f), back.end());
+    }
+  }
+}
+
+TEST_P(GridConformance, LocateClampsPointsOutsideTheDomain) {
+  const Box2 b = grid_->domain();
+  const CellId c = grid_->locate(b.min - Vec2(10.0, 10.0));
+  ASSERT_GE(c, 0);
+  ASSERT_LT(c, grid_->num_cells());
+  EXPECT_EQ(c, grid_->locate(b.min + Vec2(1e-9, 1e-9)));
+}
+
+INSTANTIATE_TEST_SUITE_P(AllGrids, GridConformance, ::testing::ValuesIn(grid_type_names()),
+                         [](const auto& info) { return std::string(info.param); });
+
+TEST(QuadtreeGrid, UnimplementedOperationsThrowNotImplemented) {
+  GridConfig config;
+  config.type = "quadtree";
+  const auto grid = make_grid(config);
+  EXPECT_EQ(grid->type_name(), "quadtree");
+  try {
+    (void)grid->num_cells();
+    FAIL() << "expected NotImplementedError";
+  } catch (const NotImplementedError& e) {
+    EXPECT_NE(std::string(e.what()).find("not implemented yet"), std::string::npos);
+  }
+  EXPECT_THROW((void)grid->face_stencil(Axis::kX, Vec2(0.5, 0.5)), NotImplementedError);
+}
+
+TEST(GridFactory, UnknownTypeListsTheKnownOnes) {
+  GridConfig config;
+  config.type = "hexagonal";
+  try {
+    (void)make_grid(config);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mac"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("quadtree"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace tide

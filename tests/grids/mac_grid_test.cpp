@@ -1,0 +1,90 @@
+#include "grids/mac_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "grids/solid_geometry.h"
+
+namespace tide {
+namespace {
+
+TEST(MacGrid, CountsAndIdsFollowTheDocumentedLayout) {
+  const MacGrid g(Box2{Vec2(0, 0), Vec2(2, 1)}, 4, 2);
+  EXPECT_EQ(g.num_cells(), 8);
+  EXPECT_EQ(g.num_x_faces(), 10);
+  EXPECT_EQ(g.num_faces(), 10 + 12);
+  EXPECT_EQ(g.num_nodes(), 15);
+  EXPECT_DOUBLE_EQ(g.min_cell_size(), 0.5);
+  EXPECT_EQ(g.face_center(g.x_face(2, 1)), Vec2(1.0, 0.75));
+  EXPECT_EQ(g.face_center(g.y_face(1, 2)), Vec2(0.75, 1.0));
+  EXPECT_EQ(g.face_cells(g.x_face(0, 0))[0], kNoCell);
+  EXPECT_EQ(g.face_cells(g.x_face(0, 0))[1], g.cell(0, 0));
+  EXPECT_EQ(g.face_cells(g.y_face(3, 2))[1], kNoCell);
+}
+
+TEST(MacGrid, RejectsEmptyResolutionOrDomain) {
+  EXPECT_THROW(MacGrid(Box2{Vec2(0, 0), Vec2(1, 1)}, 0, 4), InputError);
+  EXPECT_THROW(MacGrid(Box2{Vec2(0, 0), Vec2(0, 1)}, 4, 4), InputError);
+}
+
+TEST(MacGrid, StencilOutsideTheSampleHullClampsToTheNearestSamples) {
+  const MacGrid g(Box2{Vec2(0, 0), Vec2(1, 1)}, 4, 4);
+  FaceField u = FaceField::Zero(g.num_faces());
+  for (FaceId f = 0; f < g.num_x_faces(); ++f) u[f] = g.face_center(f).y();
+  // Below the first x-face row (y < h/2) the value is the row's: constant extrapolation.
+  EXPECT_NEAR(g.face_stencil(Axis::kX, Vec2(0.3, 0.01)).apply(u), 0.125, 1e-15);
+  EXPECT_NEAR(g.face_stencil(Axis::kX, Vec2(0.3, 0.99)).apply(u), 0.875, 1e-15);
+}
+
+TEST(SolidGeometry, FractionOutsideIsTheLinearZeroCrossing) {
+  EXPECT_DOUBLE_EQ(fraction_outside(1.0, 2.0), 1.0);
+  EXPECT_DOUBLE_EQ(fraction_outside(-1.0, -2.0), 0.0);
+  EXPECT_DOUBLE_EQ(fraction_outside(1.0, -3.0), 0.25);
+  EXPECT_DOUBLE_EQ(fraction_outside(-1.0, 1.0), 0.5);
+}
+
+TEST(SolidGeometry, WallFacesAreClosedAndOpenFacesFarFromSolids) {
+  const MacGrid g(Box2{Vec2(0, 0), Vec2(1, 1)}, 8, 8);
+  const SolidGeometry s = build_solid_geometry(g, {});
+  for (FaceId f = 0; f < g.num_faces(); ++f) {
+    const auto cells = g.face_cells(f);
+    const bool wall = cells[0] == kNoCell || cells[1] == kNoCell;
+    EXPECT_EQ(s.face_fluid_fraction[f], wall ? 0.0 : 1.0);
+  }
+  EXPECT_EQ(s.wall_faces.size(), 4u * 8u);
+  // Near-solid faces: within one cell of a wall, open, with the wall's inward normal.
+  for (const NearSolidFace& n : s.near_solid_faces) {
+    const Vec2 x = g.face_center(n.face);
+    const double d = std::min({x.x(), 1 - x.x(), x.y(), 1 - x.y()});
+    EXPECT_LT(d, 0.125);
+    EXPECT_NEAR(n.normal.norm(), 1.0, 1e-12);
+  }
+}
+
+TEST(SolidGeometry, CircleFractionsIntegrateToTheCircleArea) {
+  // The closed length of the x-faces in column i is the circle's chord at x = i h (to O(h^2)
+  // away from tangency); summed times h it is the circle's area. Same for the y-faces.
+  const double r = 0.2;
+  for (int n : {64, 128}) {
+    const MacGrid g(Box2{Vec2(0, 0), Vec2(1, 1)}, n, n);
+    const SolidGeometry s = build_solid_geometry(g, {Shape::circle(Vec2(0.5, 0.5), r)});
+    double closed_x = 0.0, closed_y = 0.0;
+    for (FaceId f = 0; f < g.num_faces(); ++f) {
+      const auto cells = g.face_cells(f);
+      if (cells[0] == kNoCell || cells[1] == kNoCell) continue;
+      const double closed = (1.0 - s.face_fluid_fraction[f]) * g.face_area(f);
+      (g.face_axis(f) == Axis::kX ? closed_x : closed_y) += closed;
+    }
+    const double area = M_PI * r * r;
+    EXPECT_NEAR(closed_x / n, area, 0.005 * area) << n;
+    EXPECT_NEAR(closed_y / n, area, 0.005 * area) << n;
+    EXPECT_FALSE(s.cut_solid_cells.empty());
+    EXPECT_FALSE(s.collider_interior_faces.empty());
+  }
+}
+
+}  // namespace
+}  // namespace tide

@@ -1,0 +1,57 @@
+#include "transfer/advect_particles.h"
+
+#include <algorithm>
+#include <atomic>
+
+#include "core/parallel.h"
+#include "grids/grid_dispatch.h"
+
+namespace tide {
+
+void advect_particles(const Grid& grid, const FaceField& u, double dt, Particles& particles) {
+  with_concrete_grid(grid, [&](const auto& g) {
+    auto velocity_at = [&](const Vec2& x) {
+      return Vec2(g.face_stencil(Axis::kX, x).apply(u), g.face_stencil(Axis::kY, x).apply(u));
+    };
+    parallel_for(particles.size(), [&](std::size_t p) {
+      Vec2& x = particles.position[p];
+      const Vec2 x_mid = x + 0.5 * dt * velocity_at(x);
+      x += dt * velocity_at(x_mid);
+    });
+  });
+}
+
+std::size_t keep_particles_in_fluid_domain(const Grid& grid, const SolidGeometry& solids,
+                                           double margin, Particles& particles) {
+  const Box2 box = grid.domain();
+  const Vec2 lo = box.min + Vec2::Constant(margin);
+  const Vec2 hi = box.max - Vec2::Constant(margin);
+  const double h = grid.min_cell_size();
+  std::atomic<std::size_t> pushed{0};
+  with_concrete_grid(grid, [&](const auto& g) {
+    parallel_for(particles.size(), [&](std::size_t p) {
+      Vec2& x = particles.position[p];
+      x = x.cwiseMax(lo).cwiseMin(hi);
+      if (!solids.has_colliders()) return;
+      if (g.node_stencil(x).apply(solids.collider_phi_nodes) > 2.0 * h) return;
+      bool moved = false;
+      for (int iteration = 0; iteration < 4; ++iteration) {
+        const double d = solids.collider_distance(x);
+        if (d >= margin) break;
+        Vec2 n(solids.collider_distance(x + Vec2(1e-4 * h, 0)) -
+                   solids.collider_distance(x - Vec2(1e-4 * h, 0)),
+               solids.collider_distance(x + Vec2(0, 1e-4 * h)) -
+                   solids.collider_distance(x - Vec2(0, 1e-4 * h)));
+        const double len = n.norm();
+        if (len == 0.0) break;
+        x += (margin - d) * (n / len);
+        x = x.cwiseMax(lo).cwiseMin(hi);
+        moved = true;
+      }
+      if (moved) pushed.fetch_add(1, std::memory_order_relaxed);
+    });
+  });
+  return pushed.load();
+}
+
+}  // namespace tide
