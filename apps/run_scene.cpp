@@ -26,7 +26,7 @@ const std::vector<std::string>& stats_columns() {
                                "pressure_converged", "pressure_unknowns",
                                "pressure_setup_ms", "pressure_solve_ms",
                                "viscosity_iterations", "viscosity_residual",
-                               "viscosity_converged"};
+                               "viscosity_converged", "interior_density"};
     for (std::string_view stage : kStageNames) c.push_back("ms_" + std::string(stage));
     return c;
   }();
@@ -54,7 +54,8 @@ std::vector<double> stats_row(const FrameReport& r, const StateMeasures& m, std:
                           r.pressure_solve_ms,
                           static_cast<double>(r.viscosity_iterations),
                           r.viscosity_residual,
-                          r.viscosity_converged ? 1.0 : 0.0};
+                          r.viscosity_converged ? 1.0 : 0.0,
+                          r.interior_density};
   for (double ms : r.stage_ms) row.push_back(ms);
   return row;
 }

@@ -684,6 +684,35 @@ std::vector<KeySpec> build_key_specs() {
                  c.step.extrapolation_layers = read_int(f, 0, "an integer >= 0");
                },
                [](const SceneConfig& c) { return std::to_string(c.step.extrapolation_layers); }});
+  s.push_back({"solver.surface.method", "one of: averaged, nearest", "-",
+               "Liquid level set from the particles: averaged (Zhu & Bridson 2005, kernel radius "
+               "2 cells) or nearest (the seed's distance to the nearest particle minus r).",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 static const std::vector<std::string> names{"averaged", "nearest"};
+                 c.step.surface.method = read_choice(f, names) == 0 ? SurfaceMethod::kAveraged
+                                                                    : SurfaceMethod::kNearest;
+               },
+               [](const SceneConfig& c) {
+                 return std::string(c.step.surface.method == SurfaceMethod::kAveraged ? "averaged"
+                                                                                      : "nearest");
+               }});
+  s.push_back({"solver.surface.radius", "0 or a number in [0.5, 2]", "cells",
+               "Particle radius r of the level set phi = distance - r; 0 = the method's own (1.2 "
+               "for averaged, the seed's 1.2/sqrt(2) = 0.85 for nearest).",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.step.surface.radius = read_checked(
+                     f, [](double v) { return v == 0.0 || (v >= 0.5 && v <= 2.0); },
+                     "0 or a number in [0.5, 2] (cells)");
+               },
+               [](const SceneConfig& c) { return format_double(c.step.surface.radius); }});
+  s.push_back({"solver.density_correction.strength", "number in [0, 1]", "-",
+               "Fraction of the particle density error removed once per frame by moving "
+               "particles (Kugelstadt et al. 2021); 0 = off.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.step.density_correction = read_checked(
+                     f, [](double v) { return v >= 0.0 && v <= 1.0; }, "a number in [0, 1]");
+               },
+               [](const SceneConfig& c) { return format_double(c.step.density_correction); }});
   // boundary
   s.push_back({"boundary.friction", "number >= 0 or .inf", "-",
                "Friction coefficient lambda on walls and colliders: 0 = free slip, .inf = no "

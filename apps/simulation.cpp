@@ -9,6 +9,7 @@
 #include "core/timer.h"
 #include "grids/grid_factory.h"
 #include "solvers/linear_solver_registry.h"
+#include "solvers/density_correction.h"
 #include "solvers/substep.h"
 
 namespace tide {
@@ -42,6 +43,12 @@ Simulation::Simulation(const SceneConfig& config) : config_(config) {
   state_.cell_pressure.setZero(grid_->num_cells());
   state_.face_velocity.setZero(grid_->num_faces());
   bin_particles(*grid_, state_.particles, state_.bins);
+  state_.cfl_speed = max_particle_velocity_component(state_.particles);
+  // The density correction is a correction, not a constraint: a loose tolerance is enough.
+  LinearSolverConfig density_solver = config_.step.pressure_solver;
+  density_solver.tolerance = std::max(density_solver.tolerance, 1e-3);
+  density_solver.on_nonconvergence = NonConvergencePolicy::kWarn;
+  density_solver_ = make_linear_solver(density_solver);
 }
 
 FrameReport Simulation::advance_frame() {
@@ -58,8 +65,7 @@ FrameReport Simulation::advance_frame() {
     if (report.substeps >= config_.time.max_substeps)
       throw SimulationError("frame " + std::to_string(frame_) + ": more than time.max_substeps = " +
                             std::to_string(config_.time.max_substeps) + " substeps");
-    const double cfl_dt = cfl_time_step(max_particle_speed(state_.particles), g,
-                                        config_.time.cfl, h, frame_dt);
+    const double cfl_dt = cfl_time_step(state_.cfl_speed, g, config_.time.cfl, h, frame_dt);
     const double dt = next_substep(frame_end - state_.time, cfl_dt);
     ++report.substeps;
     const std::string where =
@@ -110,6 +116,20 @@ FrameReport Simulation::advance_frame() {
     check_convergence(ps, config_.step.pressure_solver, "pressure", report.pressure_converged);
     check_convergence(step.viscosity, config_.step.viscosity_solver, "viscosity",
                       report.viscosity_converged);
+  }
+  // Once per frame: particles back to the rest density (positions only).
+  if (config_.step.density_correction > 0.0) {
+    Stopwatch clock;
+    const DensityCorrectionStats dc = correct_particle_density(
+        *grid_, solids_,
+        DensityCorrectionParams{.strength = config_.step.density_correction,
+                                .rest_per_cell = static_cast<double>(config_.particles.per_cell),
+                                .min_surface_fraction = config_.step.min_surface_fraction,
+                .surface = config_.step.surface},
+        *density_solver_, state_);
+    report.stage_ms[static_cast<int>(Stage::kDensityCorrection)] += clock.elapsed_ms();
+    report.density_correction_iterations = dc.solve.iterations;
+    report.interior_density = dc.mean_interior_density;
   }
   report.time = state_.time;
   report.wall_ms = wall.elapsed_ms();

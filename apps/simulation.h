@@ -32,6 +32,8 @@ struct FrameReport {
   bool viscosity_converged = true;
   double divergence_max = 0.0;  // largest after-projection divergence of the frame [1/s]
   Index pressure_unknowns = 0;  // of the last substep
+  int density_correction_iterations = 0;
+  double interior_density = 0.0;  // mean relative particle density inside the fluid
   std::vector<std::string> warnings;
 };
 
@@ -68,6 +70,7 @@ class Simulation {
   SolidGeometry solids_;
   std::unique_ptr<LinearSolver> pressure_solver_;
   std::unique_ptr<LinearSolver> viscosity_solver_;
+  std::unique_ptr<LinearSolver> density_solver_;
   int extrapolation_layers_ = 0;
   double particle_mass_ = 0.0;
   SimState state_;

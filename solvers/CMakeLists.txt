@@ -11,5 +11,6 @@ add_library(tide_solvers
   extrapolation.cpp
   substep.cpp
   flip_step.cpp
+  density_correction.cpp
 )
 target_link_libraries(tide_solvers PUBLIC tide_transfer)

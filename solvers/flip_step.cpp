@@ -7,6 +7,7 @@
 #include "solvers/extrapolation.h"
 #include "solvers/liquid_level_set.h"
 #include "solvers/solid_boundary.h"
+#include "solvers/substep.h"
 #include "solvers/viscosity.h"
 #include "transfer/advect_particles.h"
 #include "transfer/faces_to_particles.h"
@@ -28,7 +29,7 @@ StepStats flip_step(const Grid& grid, const SolidGeometry& solids, const StepPar
   bin_particles(grid, s.particles, s.bins);
   particles_to_faces(grid, s.particles, s.bins, s.face_velocity, s.face_weight);
   if (flip_ratio > 0.0) s.face_velocity_saved = s.face_velocity;
-  liquid_level_set(grid, s.particles, s.bins, solids, s.liquid_phi);
+  liquid_level_set(grid, s.particles, s.bins, solids, p.surface, s.liquid_phi);
   lap(Stage::kTransferToGrid);
 
   // face_velocity += dt g
@@ -71,6 +72,7 @@ StepStats flip_step(const Grid& grid, const SolidGeometry& solids, const StepPar
       keep_particles_in_fluid_domain(grid, solids, 1e-3 * grid.min_cell_size(), s.particles);
   lap(Stage::kAdvection);
 
+  s.cfl_speed = max_fluid_cell_velocity_component(grid, s.liquid_phi, s.face_velocity);
   s.time += dt;
   return stats;
 }

@@ -23,11 +23,13 @@ enum class Stage {
   kExtrapolation,
   kTransferToParticles,
   kAdvection,
+  kDensityCorrection,  // once per frame, not part of flip_step
   kCount
 };
 inline constexpr std::array<std::string_view, static_cast<int>(Stage::kCount)> kStageNames{
     "transfer_to_grid", "forces",        "viscosity",           "boundary",
-    "pressure",         "extrapolation", "transfer_to_particles", "advection"};
+    "pressure",         "extrapolation", "transfer_to_particles", "advection",
+    "density_correction"};
 
 struct StepStats {
   std::array<double, static_cast<int>(Stage::kCount)> stage_ms{};

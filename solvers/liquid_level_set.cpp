@@ -11,12 +11,39 @@ namespace tide {
 namespace {
 
 constexpr double kExactRangeCells = 2.5;  // phi is exact up to this distance (in cells)
+constexpr double kKernelRadiusCells = 2.0;  // R of the averaged reconstruction
+
+// phi at x from the particles that for_each_candidate visits (a superset of those within
+// 2.5 h of x). far: the value where no particle is in range.
+template <class ForEachCandidate>
+double surface_distance(const Vec2& x, const Particles& particles, const LiquidSurfaceParams& sp,
+                        double h, ForEachCandidate&& for_each_candidate) {
+  const double r = sp.radius_cells() * h;
+  const double far = kExactRangeCells * h;
+  if (sp.method == SurfaceMethod::kNearest) {
+    double best2 = far * far;
+    for_each_candidate([&](Index p) {
+      best2 = std::min(best2, (particles.position[p] - x).squaredNorm());
+    });
+    return std::sqrt(best2) - r;
+  }
+  const double inv_r2 = 1.0 / (kKernelRadiusCells * kKernelRadiusCells * h * h);
+  Vec2 weighted = Vec2::Zero();
+  double total = 0.0;
+  for_each_candidate([&](Index p) {
+    const double s2 = (particles.position[p] - x).squaredNorm() * inv_r2;
+    if (s2 >= 1.0) return;
+    const double k = (1.0 - s2) * (1.0 - s2) * (1.0 - s2);
+    weighted += k * particles.position[p];
+    total += k;
+  });
+  return total > 0.0 ? (x - weighted / total).norm() - r : far - r;
+}
 
 void level_set_mac(const MacGrid& grid, const Particles& particles, const ParticleBins& bins,
-                   CellField& phi) {
+                   const LiquidSurfaceParams& sp, CellField& phi) {
   const double h = grid.min_cell_size();
-  const double r = kLiquidRadiusFactor * h;
-  const double far = kExactRangeCells * h;
+  const double r = sp.radius_cells() * h;
   const Index nx = grid.nx(), ny = grid.ny();
   // Cells within 2 rings of an occupied cell, each listed once, in increasing id.
   std::vector<std::uint8_t> mark(grid.num_cells(), 0);
@@ -39,18 +66,22 @@ void level_set_mac(const MacGrid& grid, const Particles& particles, const Partic
     const CellId c = band[k];
     const Index i = c % nx, j = c / nx;
     const Vec2 xc = grid.cell_center(c);
-    double best2 = far * far;
-    // Deep inside the liquid (the cell and its 8 neighbours hold particles) only the sign
-    // matters: the nearest particle of the cell itself is closer than r, so phi < 0.
     bool deep = occupied(i, j);
     for (Index dj = -1; dj <= 1 && deep; ++dj)
       for (Index di = -1; di <= 1 && deep; ++di) deep = occupied(i + di, j + dj);
-    const Index reach = deep ? 0 : 2;
-    for (Index jj = std::max<Index>(0, j - reach); jj <= std::min(ny - 1, j + reach); ++jj)
-      for (Index ii = std::max<Index>(0, i - reach); ii <= std::min(nx - 1, i + reach); ++ii)
-        for (Index p : bins.particles_in(grid.cell(ii, jj)))
-          best2 = std::min(best2, (particles.position[p] - xc).squaredNorm());
-    phi[c] = std::sqrt(best2) - r;
+    if (deep) {  // only the sign matters here: a particle of the cell is closer than r
+      double best2 = h * h;
+      for (Index p : bins.particles_in(c))
+        best2 = std::min(best2, (particles.position[p] - xc).squaredNorm());
+      phi[c] = std::sqrt(best2) - std::max(r, 0.75 * h);
+      return;
+    }
+    // The 5 x 5 block of cells around c holds every particle within 2.5 h of its centre.
+    phi[c] = surface_distance(xc, particles, sp, h, [&](auto&& visit) {
+      for (Index jj = std::max<Index>(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
+        for (Index ii = std::max<Index>(0, i - 2); ii <= std::min(nx - 1, i + 2); ++ii)
+          for (Index p : bins.particles_in(grid.cell(ii, jj))) visit(p);
+    });
   });
 }
 
@@ -73,11 +104,11 @@ void extend_into_colliders(const Grid& grid, const SolidGeometry& solids, CellFi
 }  // namespace
 
 void liquid_level_set_hashed(const Grid& grid, const Particles& particles,
-                             const ParticleBins& bins, CellField& phi) {
+                             const ParticleBins& bins, const LiquidSurfaceParams& sp,
+                             CellField& phi) {
   const double h = grid.min_cell_size();
-  const double r = kLiquidRadiusFactor * h;
   const double far = kExactRangeCells * h;
-  phi.setConstant(grid.num_cells(), far - r);
+  phi.setConstant(grid.num_cells(), far - sp.radius_cells() * h);
   // The seed's rule: bucket size at least twice the search radius.
   PointHashGrid hash(2.0 * far, std::max<Index>(1, static_cast<Index>(particles.size())));
   hash.build(particles.position);
@@ -100,22 +131,21 @@ void liquid_level_set_hashed(const Grid& grid, const Particles& particles,
   }
   for (CellId c : band) {
     const Vec2 xc = grid.cell_center(c);
-    double best2 = far * far;
-    hash.for_each_within(xc, far, [&](Index p) {
-      best2 = std::min(best2, (particles.position[p] - xc).squaredNorm());
+    phi[c] = surface_distance(xc, particles, sp, h, [&](auto&& visit) {
+      hash.for_each_within(xc, far, visit);
     });
-    phi[c] = std::sqrt(best2) - r;
   }
 }
 
 void liquid_level_set(const Grid& grid, const Particles& particles, const ParticleBins& bins,
-                      const SolidGeometry& solids, CellField& phi) {
+                      const SolidGeometry& solids, const LiquidSurfaceParams& params,
+                      CellField& phi) {
   const double h = grid.min_cell_size();
-  phi.setConstant(grid.num_cells(), (kExactRangeCells - kLiquidRadiusFactor) * h);
+  phi.setConstant(grid.num_cells(), (kExactRangeCells - params.radius_cells()) * h);
   if (const auto* mac = dynamic_cast<const MacGrid*>(&grid))
-    level_set_mac(*mac, particles, bins, phi);
+    level_set_mac(*mac, particles, bins, params, phi);
   else
-    liquid_level_set_hashed(grid, particles, bins, phi);
+    liquid_level_set_hashed(grid, particles, bins, params, phi);
   if (solids.has_colliders()) extend_into_colliders(grid, solids, phi);
 }
 

@@ -1,14 +1,20 @@
 #pragma once
-// The liquid's signed distance at cell centres from the particles, as in the seed (after Zhu &
-// Bridson 2005): phi_c = min_p |x_c - x_p| - r, r = 1.2 h / sqrt(2), h the cell size; negative in
-// the liquid. Cells with phi < 0 are the fluid cells of the step (the pressure unknowns).
+// The liquid's signed distance at cell centres, from the particles; negative in the liquid.
+// Cells with phi < 0 are the fluid cells of the step (the pressure unknowns). Two
+// reconstructions (`solver.surface.method`):
 //
-// Work is proportional to the particles: only cells within 2 cells of a particle are visited;
-// phi is exact where the nearest particle is closer than 2.5 h and is clamped to 2.5 h - r
-// (positive) beyond, which covers every cell that touches a fluid cell (the ghost-fluid
-// interface fraction needs those). Deep inside the liquid (a cell whose 3 x 3 block all holds
-// particles) phi is only guaranteed negative: it is the distance to the cell's own nearest
-// particle minus r; no interface fraction ever reads it.
+// - kNearest, the seed's: phi_c = min_p |x_c - x_p| - r, r = radius * h (the seed's r is
+//   1.2 h / sqrt(2) = 0.85 h).
+// - kAveraged (default), Zhu & Bridson 2005 ("Animating sand as a fluid", Sec. 6.2):
+//   phi_c = |x_c - xbar_c| - r, xbar_c = sum_p k_p x_p / sum_p k_p,
+//   k_p = max(0, 1 - |x_c - x_p|^2 / R^2)^3, R = 2 h, r = radius * h (default 1.2 h).
+//   Averaging over ~50 particles makes a flat layer of jittered particles a flat surface: the
+//   resting pool's spurious currents drop from ~0.04 to ~0.01 m/s (README, "Measured").
+//
+// Work is proportional to the particles: only cells within 2 cells of a particle are visited,
+// and phi is exact there (clamped to 2.5 h - r, positive, beyond). Deep inside the liquid (a
+// cell whose 3 x 3 block all holds particles) phi is only guaranteed negative: it is the
+// distance to the cell's own nearest particle minus r; no interface fraction ever reads it.
 //
 // Inside colliders: a cell whose centre is in a collider and that has an open face (fluid
 // fraction > 0) to a liquid cell is marked liquid (phi = -h/2), as Batty extends the liquid into
@@ -17,18 +23,19 @@
 #include "core/particles.h"
 #include "grids/grid.h"
 #include "grids/solid_geometry.h"
+#include "solvers/step_params.h"
 #include "transfer/particle_bins.h"
 
 namespace tide {
 
-inline constexpr double kLiquidRadiusFactor = 1.2 / 1.4142135623730951;  // r / h
-
 void liquid_level_set(const Grid& grid, const Particles& particles, const ParticleBins& bins,
-                      const SolidGeometry& solids, CellField& liquid_phi);
+                      const SolidGeometry& solids, const LiquidSurfaceParams& params,
+                      CellField& liquid_phi);
 
 // The same field through the generic Grid interface and the seed's PointHashGrid (the path a
 // non-MAC grid takes); exposed for tests that compare the two.
 void liquid_level_set_hashed(const Grid& grid, const Particles& particles,
-                             const ParticleBins& bins, CellField& liquid_phi);
+                             const ParticleBins& bins, const LiquidSurfaceParams& params,
+                             CellField& liquid_phi);
 
 }  // namespace tide

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "core/parallel.h"
 
@@ -17,9 +18,9 @@ double surface_fraction(double phi_c, double phi_n, double min_fraction) {
 
 }  // namespace
 
-PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& solids,
-                                        const CellField& liquid_phi, const FaceField& u,
-                                        double dt, const ProjectionParams& params) {
+PressureSystem assemble_fluid_laplacian(const Grid& grid, const SolidGeometry& solids,
+                                        const CellField& liquid_phi,
+                                        double min_surface_fraction) {
   PressureSystem sys;
   const Index cells = grid.num_cells();
   const FaceField& w = solids.face_fluid_fraction;
@@ -36,8 +37,10 @@ PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& s
   sys.rhs.setZero(n);
 
   // Connected components of the fluid through open faces; note which ones touch air.
-  std::vector<Index> component(n, -1);
-  std::vector<std::uint8_t> touches_air;
+  sys.row_component.assign(n, -1);
+  std::vector<Index>& component = sys.row_component;
+  std::vector<std::uint8_t>& touches_air = sys.component_touches_air;
+  touches_air.clear();
   std::vector<Index> stack;
   for (Index start = 0; start < n; ++start) {
     if (component[start] >= 0) continue;
@@ -71,20 +74,17 @@ PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& s
     }
 
   // Rows in increasing cell order; each row's entries sorted by column before insertion.
-  const double rho_over_dt = params.density / dt;
   sys.matrix.resize(n, n);
   sys.matrix.reserve(Eigen::VectorXi::Constant(n, CellFaceList().items.size() + 1));
   for (Index row = 0; row < n; ++row) {
     const CellId c = sys.row_cell[row];
     const bool pinned = pin_of_component[component[row]] == row;
-    std::array<std::pair<Index, double>, 9> entries;
+    std::array<std::pair<Index, double>, 9> entries;  // up to 8 faces + the diagonal
     int count = 0;
     double diagonal = 0.0;
-    double flux = 0.0;
     for (const CellFace& cf : grid.cell_faces(c)) {
       const FaceId f = cf.face;
       if (w[f] <= 0.0) continue;
-      flux += cf.sign * w[f] * grid.face_area(f) * u[f];
       const CellId nb = across(grid, f, c);
       if (nb == kNoCell) continue;  // cannot happen: domain-boundary faces are closed
       const double k = w[f] * grid.face_area(f) / grid.face_cell_distance(f);
@@ -94,11 +94,9 @@ PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& s
         const bool nb_pinned = pin_of_component[component[nb_row]] == nb_row;
         if (!pinned && !nb_pinned) entries[count++] = {nb_row, -k};
       } else {
-        diagonal += k / surface_fraction(liquid_phi[c], liquid_phi[nb],
-                                         params.min_surface_fraction);
+        diagonal += k / surface_fraction(liquid_phi[c], liquid_phi[nb], min_surface_fraction);
       }
     }
-    sys.rhs[row] = -rho_over_dt * flux;
     if (pinned) diagonal = 1.0;
     entries[count++] = {row, diagonal};
     std::sort(entries.begin(), entries.begin() + count,
@@ -106,24 +104,78 @@ PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& s
     for (int e = 0; e < count; ++e) sys.matrix.insert(row, entries[e].first) = entries[e].second;
   }
   sys.matrix.makeCompressed();
+  return sys;
+}
 
+void make_rhs_consistent(PressureSystem& sys) {
   // A closed component's equations sum to zero: make the right-hand side consistent (round-off
   // in the fluxes would otherwise leave it slightly outside the range), then pin.
-  if (!sys.pinned_rows.empty()) {
-    std::vector<double> sum(touches_air.size(), 0.0);
-    std::vector<Index> size(touches_air.size(), 0);
-    for (Index row = 0; row < n; ++row)
-      if (!touches_air[component[row]]) {
-        sum[component[row]] += sys.rhs[row];
-        ++size[component[row]];
-      }
-    for (Index row = 0; row < n; ++row) {
-      const Index id = component[row];
-      if (!touches_air[id]) sys.rhs[row] -= sum[id] / size[id];
+  if (sys.pinned_rows.empty()) return;
+  const std::size_t components = sys.component_touches_air.size();
+  std::vector<double> sum(components, 0.0);
+  std::vector<Index> size(components, 0);
+  const Index n = static_cast<Index>(sys.row_cell.size());
+  for (Index row = 0; row < n; ++row) {
+    const Index id = sys.row_component[row];
+    if (!sys.component_touches_air[id]) {
+      sum[id] += sys.rhs[row];
+      ++size[id];
     }
-    for (Index row : sys.pinned_rows) sys.rhs[row] = 0.0;
   }
+  for (Index row = 0; row < n; ++row) {
+    const Index id = sys.row_component[row];
+    if (!sys.component_touches_air[id]) sys.rhs[row] -= sum[id] / size[id];
+  }
+  for (Index row : sys.pinned_rows) sys.rhs[row] = 0.0;
+}
+
+PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& solids,
+                                        const CellField& liquid_phi, const FaceField& u,
+                                        double dt, const ProjectionParams& params) {
+  PressureSystem sys =
+      assemble_fluid_laplacian(grid, solids, liquid_phi, params.min_surface_fraction);
+  // rhs = -(rho/dt) * fractional-weighted flux out of each cell.
+  const FaceField& w = solids.face_fluid_fraction;
+  const double rho_over_dt = params.density / dt;
+  parallel_for(sys.row_cell.size(), [&](std::size_t row) {
+    double flux = 0.0;
+    for (const CellFace& cf : grid.cell_faces(sys.row_cell[row]))
+      flux += cf.sign * w[cf.face] * grid.face_area(cf.face) * u[cf.face];
+    sys.rhs[static_cast<Index>(row)] = -rho_over_dt * flux;
+  }, 256);
+  make_rhs_consistent(sys);
   return sys;
+}
+
+void subtract_cell_gradient(const Grid& grid, const SolidGeometry& solids,
+                            const CellField& liquid_phi, const PressureSystem& sys,
+                            double min_surface_fraction, const Eigen::VectorXd& q, double scale,
+                            FaceField& field, std::vector<std::uint8_t>& face_valid) {
+  // Work over the fluid rows only; each face is written by one row: its minus-side cell if
+  // that is a row, else its plus-side cell.
+  const FaceField& w = solids.face_fluid_fraction;
+  face_valid.assign(grid.num_faces(), 0);
+  auto row_of = [&](CellId c) { return c == kNoCell ? -1 : sys.cell_row[c]; };
+  parallel_for(sys.row_cell.size(), [&](std::size_t row) {
+    const CellId c = sys.row_cell[row];
+    for (const CellFace& cf : grid.cell_faces(c)) {
+      const FaceId f = cf.face;
+      if (w[f] <= 0.0) continue;
+      const auto cells = grid.face_cells(f);
+      const Index row_minus = row_of(cells[0]);
+      const Index row_plus = row_of(cells[1]);
+      if (cf.sign < 0 && row_minus >= 0) continue;  // the minus-side row writes this face
+      double theta = 1.0;
+      if (row_minus < 0 || row_plus < 0) {
+        const CellId a = row_minus >= 0 ? cells[1] : cells[0];
+        theta = surface_fraction(liquid_phi[c], liquid_phi[a], min_surface_fraction);
+      }
+      const double q_minus = row_minus >= 0 ? q[row_minus] : 0.0;
+      const double q_plus = row_plus >= 0 ? q[row_plus] : 0.0;
+      field[f] -= scale * (q_plus - q_minus) / (theta * grid.face_cell_distance(f));
+      face_valid[f] = 1;
+    }
+  }, 256);
 }
 
 double max_fluid_divergence(const Grid& grid, const SolidGeometry& solids,
@@ -157,33 +209,10 @@ ProjectionStats project_pressure(const Grid& grid, const SolidGeometry& solids,
   cell_pressure.setZero(grid.num_cells());
   for (Index row = 0; row < n; ++row) cell_pressure[sys.row_cell[row]] = p[row];
 
-  // Velocity update on open faces next to fluid (the gradient uses the ghost pressure 0 at the
-  // surface, theta of the way to the air cell). Work over the fluid rows only; each face is
-  // written by one row: its minus-side cell if that is a row, else its plus-side cell.
+  // u -= dt/rho grad p, the ghost pressure 0 at the surface.
+  subtract_cell_gradient(grid, solids, liquid_phi, sys, params.min_surface_fraction, p,
+                         dt / params.density, u, face_valid);
   const FaceField& w = solids.face_fluid_fraction;
-  face_valid.assign(grid.num_faces(), 0);
-  const double dt_over_rho = dt / params.density;
-  auto row_of = [&](CellId c) { return c == kNoCell ? -1 : sys.cell_row[c]; };
-  parallel_for(static_cast<std::size_t>(n), [&](std::size_t row) {
-    const CellId c = sys.row_cell[row];
-    for (const CellFace& cf : grid.cell_faces(c)) {
-      const FaceId f = cf.face;
-      if (w[f] <= 0.0) continue;
-      const auto cells = grid.face_cells(f);
-      const bool fluid_minus = row_of(cells[0]) >= 0;
-      const bool fluid_plus = row_of(cells[1]) >= 0;
-      if (cf.sign < 0 && fluid_minus) continue;  // the minus-side row writes this face
-      double theta = 1.0;
-      if (!fluid_minus || !fluid_plus) {
-        const CellId a = fluid_minus ? cells[1] : cells[0];
-        theta = surface_fraction(liquid_phi[c], liquid_phi[a], params.min_surface_fraction);
-      }
-      const double p_minus = fluid_minus ? cell_pressure[cells[0]] : 0.0;
-      const double p_plus = fluid_plus ? cell_pressure[cells[1]] : 0.0;
-      u[f] -= dt_over_rho * (p_plus - p_minus) / (theta * grid.face_cell_distance(f));
-      face_valid[f] = 1;
-    }
-  }, 256);
   stats.divergence_max = parallel_max(static_cast<std::size_t>(n), 0.0, [&](std::size_t row) {
     const CellId c = sys.row_cell[row];
     double flux = 0.0;

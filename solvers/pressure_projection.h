@@ -40,6 +40,8 @@ struct PressureSystem {
   std::vector<CellId> row_cell;        // cell of each unknown
   std::vector<Index> cell_row;         // unknown of each cell, or -1
   std::vector<Index> pinned_rows;      // one per all-Neumann component
+  std::vector<Index> row_component;    // connected component of each unknown
+  std::vector<std::uint8_t> component_touches_air;
 };
 
 struct ProjectionStats {
@@ -52,6 +54,23 @@ struct ProjectionStats {
 PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& solids,
                                         const CellField& liquid_phi, const FaceField& face_velocity,
                                         double dt, const ProjectionParams& params);
+
+// The matrix, unknowns and closed components of the system above, with rhs = 0. The same
+// operator serves any cell potential with a Dirichlet free surface and Neumann solids.
+PressureSystem assemble_fluid_laplacian(const Grid& grid, const SolidGeometry& solids,
+                                        const CellField& liquid_phi, double min_surface_fraction);
+
+// Projects the right-hand side of every closed (all-Neumann) component to zero mean and zeroes
+// it at the pinned rows, so the singular system is consistent.
+void make_rhs_consistent(PressureSystem& system);
+
+// field_f -= scale * (q_+ - q_-) / (theta_f d_f) on every open face next to a fluid unknown
+// (q = 0 at the free surface, theta_f of the way to the air cell); marks those faces in
+// face_valid (resized to num_faces, others 0). q is indexed by unknown (row).
+void subtract_cell_gradient(const Grid& grid, const SolidGeometry& solids,
+                            const CellField& liquid_phi, const PressureSystem& system,
+                            double min_surface_fraction, const Eigen::VectorXd& q, double scale,
+                            FaceField& field, std::vector<std::uint8_t>& face_valid);
 
 // Max over fluid cells of the fractional-weighted divergence [1/s].
 double max_fluid_divergence(const Grid& grid, const SolidGeometry& solids,

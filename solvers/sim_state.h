@@ -21,6 +21,9 @@ struct SimState {
   CellField cell_pressure;        // [Pa], 0 outside the fluid; the next solve's first guess
   std::vector<std::uint8_t> face_valid;  // 1 where face_velocity is known this substep
   ParticleBins bins;              // particles by cell (rebuilt each substep)
+  // Largest velocity component the next substep's CFL rule sees [m/s]: the fluid cells' after
+  // each substep, the particles' before the first.
+  double cfl_speed = 0.0;
 };
 
 }  // namespace tide

@@ -17,6 +17,22 @@ enum class NonConvergencePolicy {
   kFail,  // stop the run with exit status 3
 };
 
+// How the liquid level set is rebuilt from the particles (solvers/liquid_level_set.h).
+enum class SurfaceMethod {
+  kAveraged,  // Zhu & Bridson 2005: distance to the kernel-averaged particle position, minus r
+  kNearest,   // the seed's: distance to the nearest particle, minus r
+};
+
+struct LiquidSurfaceParams {
+  SurfaceMethod method = SurfaceMethod::kAveraged;
+  // r in cells; 0 = the method's own: 1.2 for averaged, the seed's 1.2 / sqrt(2) for nearest.
+  double radius = 0.0;
+  double radius_cells() const {
+    if (radius > 0.0) return radius;
+    return method == SurfaceMethod::kAveraged ? 1.2 : 1.2 / 1.4142135623730951;
+  }
+};
+
 struct LinearSolverConfig {
   std::string name = "cg";  // a name from linear_solver_names()
   // Stop when ||b - A x||_2 <= tolerance * ||b||_2 (relative residual, 2-norm).
@@ -36,8 +52,12 @@ struct StepParams {
   // Smallest ghost-fluid fraction theta at the free surface (clamps 1/theta in the pressure
   // matrix; Gibou et al. 2002 / Batty's 0.01).
   double min_surface_fraction = 0.01;
+  LiquidSurfaceParams surface;
   // Layers of faces the velocity is extrapolated into air; 0 = ceil(cfl) + 2.
   int extrapolation_layers = 0;
+  // Fraction of the particle density error removed once per frame by the density correction
+  // (solvers/density_correction.h); 0 turns it off.
+  double density_correction = 1.0;
   LinearSolverConfig pressure_solver;
   LinearSolverConfig viscosity_solver;
 };

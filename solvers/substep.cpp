@@ -12,6 +12,23 @@ double max_particle_speed(const Particles& particles) {
                       [&](std::size_t p) { return particles.velocity[p].norm(); });
 }
 
+double max_particle_velocity_component(const Particles& particles) {
+  return parallel_max(particles.size(), 0.0,
+                      [&](std::size_t p) { return particles.velocity[p].cwiseAbs().maxCoeff(); });
+}
+
+double max_fluid_cell_velocity_component(const Grid& grid, const CellField& liquid_phi,
+                                         const FaceField& u) {
+  return parallel_max(static_cast<std::size_t>(grid.num_cells()), 0.0, [&](std::size_t ci) {
+    const CellId c = static_cast<CellId>(ci);
+    if (liquid_phi[c] >= 0.0) return 0.0;
+    Vec2 sum = Vec2::Zero();
+    for (const CellFace& cf : grid.cell_faces(c))
+      sum[axis_index(grid.face_axis(cf.face))] += 0.5 * u[cf.face];
+    return sum.cwiseAbs().maxCoeff();
+  });
+}
+
 double cfl_time_step(double v, double g, double cfl, double h, double max_dt) {
   const double reach = cfl * h;
   double dt;

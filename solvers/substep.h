@@ -1,13 +1,23 @@
 #pragma once
 // Adaptive substeps from a CFL number (the seed's rule, made self-consistent): the step dt is
-// the largest with (v_max + |g| dt) dt <= cfl * h, i.e. no particle, after the body force's
-// acceleration over the step, travels more than `cfl` cells. v_max is the largest particle speed.
+// the largest with (v + |g| dt) dt <= cfl * h, where v is the largest velocity component at the
+// centres of the fluid cells (the field particles are advected through), so that after the body
+// force's acceleration over the step no particle crosses more than `cfl` cells per axis.
 
 #include "core/particles.h"
+#include "grids/grid.h"
 
 namespace tide {
 
 double max_particle_speed(const Particles& particles);
+
+// Largest |velocity component| over particles (the CFL speed before any grid velocity exists).
+double max_particle_velocity_component(const Particles& particles);
+
+// Largest |component| of the cell-centre velocity (mean of the two faces per axis) over cells
+// with liquid_phi < 0.
+double max_fluid_cell_velocity_component(const Grid& grid, const CellField& liquid_phi,
+                                         const FaceField& face_velocity);
 
 // Largest dt with (v_max + |g| dt) dt <= cfl * h, capped at max_dt.
 double cfl_time_step(double max_speed, double gravity_magnitude, double cfl, double h,

@@ -1,0 +1,86 @@
+#include "solvers/density_correction.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/parallel.h"
+#include "grids/grid_dispatch.h"
+#include "solvers/extrapolation.h"
+#include "solvers/liquid_level_set.h"
+#include "solvers/pressure_projection.h"
+#include "transfer/advect_particles.h"
+
+namespace tide {
+
+DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeometry& solids,
+                                                const DensityCorrectionParams& params,
+                                                LinearSolver& solver, SimState& s) {
+  DensityCorrectionStats stats;
+  if (params.strength <= 0.0 || s.particles.empty()) return stats;
+  bin_particles(grid, s.particles, s.bins);
+  liquid_level_set(grid, s.particles, s.bins, solids, params.surface, s.liquid_phi);
+  PressureSystem sys =
+      assemble_fluid_laplacian(grid, solids, s.liquid_phi, params.min_surface_fraction);
+  const Index n = static_cast<Index>(sys.row_cell.size());
+  if (n == 0) return stats;
+
+  // Relative particle density at cell centres (serial scatter in bin order: deterministic).
+  CellField density = CellField::Zero(grid.num_cells());
+  with_concrete_grid(grid, [&](const auto& g) {
+    for (Index p : s.bins.order) {
+      const Stencil st = g.cell_stencil(s.particles.position[p]);
+      for (int k = 0; k < st.count; ++k) density[st.id[k]] += st.weight[k];
+    }
+  });
+  density /= params.rest_per_cell;
+
+  const FaceField& w = solids.face_fluid_fraction;
+  double interior_sum = 0.0;
+  Index interior_count = 0;
+  for (Index row = 0; row < n; ++row) {
+    const CellId c = sys.row_cell[row];
+    bool surface = false;
+    for (const CellFace& cf : grid.cell_faces(c)) {
+      if (w[cf.face] <= 0.0) continue;
+      const CellId nb = across(grid, cf.face, c);
+      surface = surface || (nb != kNoCell && sys.cell_row[nb] < 0);
+    }
+    double error = density[c] - 1.0;
+    if (surface) {
+      error = std::max(error, 0.0);
+    } else {
+      interior_sum += density[c];
+      ++interior_count;
+    }
+    sys.rhs[row] = params.strength * grid.cell_volume(c) * error;
+  }
+  stats.mean_interior_density = interior_count > 0 ? interior_sum / interior_count : 0.0;
+  make_rhs_consistent(sys);
+
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+  stats.solve = solver.solve(sys.matrix, sys.rhs, q);
+
+  // Displacement -grad q on faces, extended a little into air, then interpolated at particles.
+  FaceField displacement = FaceField::Zero(grid.num_faces());
+  subtract_cell_gradient(grid, solids, s.liquid_phi, sys, params.min_surface_fraction, q, 1.0,
+                         displacement, s.face_valid);
+  extrapolate_velocity(grid, params.extrapolation_layers, s.face_valid, displacement);
+  for (FaceId f : solids.wall_faces) displacement[f] = 0.0;
+  const double h = grid.min_cell_size();
+  with_concrete_grid(grid, [&](const auto& g) {
+    stats.max_displacement = parallel_max(s.particles.size(), 0.0, [&](std::size_t p) {
+      Vec2& x = s.particles.position[p];
+      Vec2 dx(g.face_stencil(Axis::kX, x).apply(displacement),
+              g.face_stencil(Axis::kY, x).apply(displacement));
+      // A displacement is a correction, never a jump: at most half a cell per call.
+      const double len = dx.norm();
+      if (len > 0.5 * h) dx *= 0.5 * h / len;
+      x += dx;
+      return dx.norm();
+    });
+  });
+  keep_particles_in_fluid_domain(grid, solids, 1e-3 * h, s.particles);
+  return stats;
+}
+
+}  // namespace tide

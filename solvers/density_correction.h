@@ -1,0 +1,45 @@
+#pragma once
+// Particle density correction: moves particles (positions only, velocities untouched) so that
+// their number density returns to the rest density, undoing the slow volume drift of FLIP
+// (particles random-walk on the grid-scale noise of the velocity field and spread out; the
+// projection keeps the velocity divergence-free but cannot see a density error). After the
+// implicit density projection of Kugelstadt, Longva, Thuerey & Bender 2021 ("Implicit density
+// projection for volume conserving liquids", IEEE TVCG 27(4)), applied to positions:
+//
+//   -laplacian(q) = strength * (d - 1)   in the fluid,   q = 0 at the free surface (ghost fluid),
+//   dq/dn = 0 at solids (fractional weights),            x_p += interpolate(-grad q)(x_p),
+//
+// where d_c = (sum over particles of the bilinear cell-centre kernel weights) / particles-per-cell
+// is the particle density of cell c relative to the seeding density. Cells next to air are only
+// ever partly filled, so there only over-density (d > 1) is corrected; inside, both signs are.
+// One Poisson solve over the fluid cells, with the pressure operator; run once per frame.
+
+#include "core/particles.h"
+#include "grids/grid.h"
+#include "grids/solid_geometry.h"
+#include "solvers/linear_solver.h"
+#include "solvers/sim_state.h"
+
+namespace tide {
+
+struct DensityCorrectionParams {
+  double strength = 1.0;        // fraction of the density error removed per call; 0 = off
+  double rest_per_cell = 4.0;   // particles per cell at rest density (the seeding density)
+  double min_surface_fraction = 0.01;
+  LiquidSurfaceParams surface;
+  int extrapolation_layers = 2;
+};
+
+struct DensityCorrectionStats {
+  SolveReport solve;
+  double max_displacement = 0.0;  // [m]
+  double mean_interior_density = 0.0;  // d averaged over interior fluid cells (before)
+};
+
+// Reads grid, solids, params; writes state.particles.position (and the bins, liquid_phi and
+// face_valid scratch of state, rebuilt at the current positions).
+DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeometry& solids,
+                                                const DensityCorrectionParams& params,
+                                                LinearSolver& solver, SimState& state);
+
+}  // namespace tide
