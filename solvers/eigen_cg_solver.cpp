@@ -18,15 +18,15 @@ std::string_view EigenCgSolver::name() const {
 namespace {
 
 template <class Cg>
-SolveReport run_cg(Cg& cg, const LinearSolverConfig& config, const SparseMatrix& a,
-                   const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+SolveReport run_cg(Cg& cg, const LinearSolverConfig& config, double tolerance,
+                   const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   SolveReport report;
   if (b.squaredNorm() == 0.0) {  // the exact answer; Eigen would divide by ||b|| = 0
     x.setZero();
     return report;
   }
   Stopwatch setup;
-  cg.setTolerance(config.tolerance);
+  cg.setTolerance(tolerance);
   cg.setMaxIterations(config.max_iterations);
   cg.compute(a);
   report.setup_ms = setup.elapsed_ms();
@@ -35,26 +35,27 @@ SolveReport run_cg(Cg& cg, const LinearSolverConfig& config, const SparseMatrix&
   report.solve_ms = solve.elapsed_ms();
   report.iterations = static_cast<int>(cg.iterations());
   report.residual = cg.error();
-  report.converged = cg.info() == Eigen::Success && report.residual <= config.tolerance;
+  report.converged = cg.info() == Eigen::Success && report.residual <= tolerance;
   return report;
 }
 
 }  // namespace
 
-SolveReport EigenCgSolver::solve(const SparseMatrix& a, const Eigen::VectorXd& b,
-                                 Eigen::VectorXd& x) {
+SolveReport EigenCgSolver::solve_scaled(const SparseMatrix& a, const Eigen::VectorXd& b,
+                                        Eigen::VectorXd& x, double tolerance_scale) {
+  const double tolerance = config_.tolerance * tolerance_scale;
   // Eigen's CG reads only one triangle when told the matrix is symmetric (Lower|Upper reads the
   // full row-major matrix, which is the fastest product for RowMajor storage).
   if (preconditioner_ == EigenCgPreconditioner::kDiagonal) {
     Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
                              Eigen::DiagonalPreconditioner<double>>
         cg;
-    return run_cg(cg, config_, a, b, x);
+    return run_cg(cg, config_, tolerance, a, b, x);
   }
   Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
                            Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>
       cg;
-  return run_cg(cg, config_, a, b, x);
+  return run_cg(cg, config_, tolerance, a, b, x);
 }
 
 }  // namespace tide

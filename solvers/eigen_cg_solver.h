@@ -14,8 +14,11 @@ enum class EigenCgPreconditioner { kDiagonal, kIncompleteCholesky };
 class EigenCgSolver final : public LinearSolver {
  public:
   EigenCgSolver(const LinearSolverConfig& config, EigenCgPreconditioner preconditioner);
-  SolveReport solve(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
   std::string_view name() const override;
+
+ protected:
+  SolveReport solve_scaled(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                           double tolerance_scale) override;
 
  private:
   LinearSolverConfig config_;

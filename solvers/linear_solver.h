@@ -26,10 +26,17 @@ class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
   // Solves A x = b for symmetric positive definite A. `x` holds the initial guess on entry and
-  // the solution on exit. Stops at config().tolerance relative residual or max_iterations.
-  virtual SolveReport solve(const SparseMatrix& a, const Eigen::VectorXd& b,
-                            Eigen::VectorXd& x) = 0;
+  // the solution on exit. Stops at the configured relative residual tolerance, times
+  // tolerance_scale (<= 1 asks for more accuracy in one call), or at max_iterations.
+  SolveReport solve(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                    double tolerance_scale = 1.0) {
+    return solve_scaled(a, b, x, tolerance_scale);
+  }
   virtual std::string_view name() const = 0;
+
+ protected:
+  virtual SolveReport solve_scaled(const SparseMatrix& a, const Eigen::VectorXd& b,
+                                   Eigen::VectorXd& x, double tolerance_scale) = 0;
 };
 
 }  // namespace tide

@@ -112,12 +112,14 @@ void liquid_level_set_hashed(const Grid& grid, const Particles& particles,
   // The seed's rule: bucket size at least twice the search radius.
   PointHashGrid hash(2.0 * far, std::max<Index>(1, static_cast<Index>(particles.size())));
   hash.build(particles.position);
-  // Cells within `far` of some particle: grow the occupied set ring by ring through faces.
+  // Cells within `far` of some particle: grow the occupied set ring by ring through faces. Four
+  // face-rings reach every cell of the 5 x 5 block around an occupied cell (a diagonal neighbour
+  // two cells away is four face steps away).
   std::vector<std::uint8_t> mark(grid.num_cells(), 0);
   std::vector<CellId> band(bins.occupied.begin(), bins.occupied.end());
   for (CellId c : band) mark[c] = 1;
   std::size_t ring_begin = 0;
-  for (int ring = 0; ring < 3; ++ring) {
+  for (int ring = 0; ring < 4; ++ring) {
     const std::size_t ring_end = band.size();
     for (std::size_t k = ring_begin; k < ring_end; ++k)
       for (const CellFace& cf : grid.cell_faces(band[k])) {

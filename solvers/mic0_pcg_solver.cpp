@@ -76,8 +76,8 @@ void multiply(const SparseMatrix& a, const Eigen::VectorXd& x, Eigen::VectorXd& 
 
 }  // namespace
 
-SolveReport Mic0PcgSolver::solve(const SparseMatrix& a, const Eigen::VectorXd& b,
-                                 Eigen::VectorXd& x) {
+SolveReport Mic0PcgSolver::solve_scaled(const SparseMatrix& a, const Eigen::VectorXd& b,
+                                        Eigen::VectorXd& x, double tolerance_scale) {
   SolveReport report;
   const double b_norm = b.norm();
   if (b_norm == 0.0) {
@@ -92,7 +92,7 @@ SolveReport Mic0PcgSolver::solve(const SparseMatrix& a, const Eigen::VectorXd& b
   Eigen::VectorXd r(n), z(n), s(n), q(n);
   multiply(a, x, q);
   r = b - q;
-  const double target = config_.tolerance * b_norm;
+  const double target = config_.tolerance * tolerance_scale * b_norm;
   double r_norm = r.norm();
   if (r_norm > target) {
     apply_preconditioner(a, r, z);

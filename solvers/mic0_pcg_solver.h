@@ -25,8 +25,11 @@ struct Mic0Params {
 class Mic0PcgSolver final : public LinearSolver {
  public:
   explicit Mic0PcgSolver(const LinearSolverConfig& config, Mic0Params params = {});
-  SolveReport solve(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
   std::string_view name() const override { return "mic0"; }
+
+ protected:
+  SolveReport solve_scaled(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                           double tolerance_scale) override;
 
  private:
   void factor(const SparseMatrix& a);

@@ -204,7 +204,12 @@ ProjectionStats project_pressure(const Grid& grid, const SolidGeometry& solids,
   Eigen::VectorXd p(n);
   for (Index row = 0; row < n; ++row) p[row] = cell_pressure[sys.row_cell[row]];
   for (Index row : sys.pinned_rows) p[row] = 0.0;
-  if (n > 0) stats.solve = solver.solve(sys.matrix, sys.rhs, p);
+  // A pinned row's equation is dropped; its residual is minus the sum of the others', up to
+  // sqrt(n) ||r||. Asking for ||r|| <= tol ||b|| / sqrt(n) keeps every cell's divergence within
+  // the bound stated in the header, the pinned one included.
+  const double scale =
+      sys.pinned_rows.empty() ? 1.0 : 1.0 / std::sqrt(static_cast<double>(std::max<Index>(n, 1)));
+  if (n > 0) stats.solve = solver.solve(sys.matrix, sys.rhs, p, scale);
 
   cell_pressure.setZero(grid.num_cells());
   for (Index row = 0; row < n; ++row) cell_pressure[sys.row_cell[row]] = p[row];

@@ -7,6 +7,7 @@ function(tide_test_executable name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE tide_app GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE TIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} TEST_FILTER "-*Slow*" DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS "default")
   gtest_discover_tests(${name} TEST_FILTER "*Slow*" TEST_PREFIX "slow." DISCOVERY_TIMEOUT 60

@@ -43,8 +43,10 @@ std::size_t keep_particles_in_fluid_domain(const Grid& grid, const SolidGeometry
                solids.collider_distance(x + Vec2(0, 1e-4 * h)) -
                    solids.collider_distance(x - Vec2(0, 1e-4 * h)));
         const double len = n.norm();
-        if (len == 0.0) break;
-        x += (margin - d) * (n / len);
+        // At a centre of symmetry (a particle exactly at a circle's centre) the distance has no
+        // gradient: any direction leads out; take +y and let the next iteration correct it.
+        const Vec2 dir = len > 0.0 ? Vec2(n / len) : Vec2(0.0, 1.0);
+        x += (margin - d) * dir;
         x = x.cwiseMax(lo).cwiseMin(hi);
         moved = true;
       }

@@ -1,6 +1,8 @@
 // tide: the command line (contract.md). Exit status: 0 success, 2 bad input, 3 the simulation
 // failed, 1 anything unexpected.
 
+#include <unistd.h>
+
 #include <charconv>
 #include <cstdio>
 #include <iostream>
@@ -71,6 +73,13 @@ int parse_int(std::string_view flag, std::string_view text, int min_value) {
   return value;
 }
 
+// A YAML single-quoted scalar holding `text` literally (only ' needs doubling there).
+std::string yaml_literal(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
 struct Args {
   std::vector<std::string> words;
   std::size_t next = 0;
@@ -95,13 +104,13 @@ int cmd_run(Args& args) {
       std::cout << tide::scene_schema_text();
       return 0;
     } else if (a == "--out") {
-      flag_overrides.push_back("output.dir=\"" + args.take_value(a) + "\"");
+      flag_overrides.push_back("output.dir=" + yaml_literal(args.take_value(a)));
     } else if (a == "--frames") {
       flag_overrides.push_back("time.frames=" + std::to_string(parse_int(a, args.take_value(a), 0)));
     } else if (a == "--threads") {
       flag_overrides.push_back("threads=" + std::to_string(parse_int(a, args.take_value(a), 0)));
     } else if (a == "--particle-format") {
-      flag_overrides.push_back("output.particle_format=" + args.take_value(a));
+      flag_overrides.push_back("output.particle_format=" + yaml_literal(args.take_value(a)));
     } else if (a == "--set") {
       overrides.push_back(args.take_value(a));
     } else if (a == "--quiet") {
@@ -117,7 +126,11 @@ int cmd_run(Args& args) {
   if (!scene) throw InputError("tide run: missing SCENE.yaml (see tide run --help)");
   overrides.insert(overrides.end(), flag_overrides.begin(), flag_overrides.end());
   const tide::SceneConfig config = tide::load_scene_config(*scene, overrides);
-  tide::run_scene(config, options, std::cerr);
+  try {
+    tide::run_scene(config, options, std::cerr);
+  } catch (const tide::NotImplementedError& e) {
+    throw tide::NotImplementedError(*scene + ": " + e.what());
+  }
   return 0;
 }
 
@@ -155,7 +168,11 @@ int cmd_bench(Args& args) {
   }
   if (!scene) throw InputError("tide bench: missing SCENE.yaml (see tide bench --help)");
   const tide::SceneConfig config = tide::load_scene_config(*scene, overrides);
-  tide::run_bench(config, options, std::cout);
+  try {
+    tide::run_bench(config, options, std::cout);
+  } catch (const tide::NotImplementedError& e) {
+    throw tide::NotImplementedError(*scene + ": " + e.what());
+  }
   return 0;
 }
 
@@ -189,7 +206,9 @@ int main(int argc, char** argv) {
     std::cerr << "tide: error: " << e.what() << "\n";
     return 2;
   } catch (const tide::SimulationError& e) {
-    std::cerr << "\ntide: simulation failed: " << e.what() << "\n";
+    // A terminal may still hold the progress line: start on a fresh one.
+    std::cerr << (isatty(STDERR_FILENO) ? "\n" : "") << "tide: simulation failed: " << e.what()
+              << "\n";
     return 3;
   } catch (const std::exception& e) {
     std::cerr << "tide: internal error: " << e.what() << "\n";

@@ -1,1 +1,585 @@
-// placeholder: being written
+// End-to-end tests of the `tide` executable against contract.md: help texts, exit statuses and
+// one-line messages for bad input, the output directory of a short run, --set overrides, solver
+// non-convergence (fail / warn), progress on stderr, and `tide bench`.
+//
+// The executable is ${PROJECT_BINARY_DIR}/bin/tide; this test binary is in
+// ${PROJECT_BINARY_DIR}/tests, so it is found from /proc/self/exe. Every test runs it in a fresh
+// temporary working directory, with stdout and stderr captured to files beside that directory.
+// Runs are small (40 x 40 cells, a few frames): the whole file takes a few seconds.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kDamBreak = std::string(TIDE_SOURCE_DIR) + "/configs/dam_break.yaml";
+const std::string kSmall = "domain.resolution=[40,40]";
+
+const std::vector<std::string> kContractStatsColumns = {
+    "frame",          "time",           "substeps",  "particles",
+    "wall_ms",        "pressure_iterations", "pressure_residual", "divergence_max",
+    "max_speed",      "kinetic_energy", "fluid_volume"};
+
+fs::path tide_executable() {
+  return fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "bin" / "tide";
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'')
+      q += "'\\''";
+    else
+      q += c;
+  }
+  return q + "'";
+}
+
+std::string read_all(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find(sep, start);
+    parts.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return parts;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines = split(text, '\n');
+  if (!lines.empty() && lines.back().empty()) lines.pop_back();
+  return lines;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+std::string trim(const std::string& s) {
+  const std::size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const std::size_t e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+// The scalar (or flow) value at a dotted key path in block-style YAML such as the resolved
+// scene.yaml: "solver.pressure.linear_solver" -> "cg". Empty if absent.
+std::string yaml_value(const std::string& yaml, const std::string& dotted) {
+  std::vector<std::pair<std::size_t, std::string>> stack;  // (indent, key)
+  for (const std::string& raw : lines_of(yaml)) {
+    const std::size_t indent = raw.find_first_not_of(' ');
+    if (indent == std::string::npos || raw[indent] == '#' || raw[indent] == '-') continue;
+    const std::size_t colon = raw.find(':', indent);
+    if (colon == std::string::npos) continue;
+    while (!stack.empty() && stack.back().first >= indent) stack.pop_back();
+    stack.emplace_back(indent, trim(raw.substr(indent, colon - indent)));
+    std::string path;
+    for (const auto& entry : stack) {
+      if (!path.empty()) path += '.';
+      path += entry.second;
+    }
+    if (path == dotted) {
+      std::string value = trim(raw.substr(colon + 1));
+      const std::size_t comment = value.find(" #");
+      if (comment != std::string::npos) value = trim(value.substr(0, comment));
+      if (value.size() >= 2 && (value.front() == '"' || value.front() == '\''))
+        value = value.substr(1, value.size() - 2);
+      return value;
+    }
+  }
+  return "";
+}
+
+// `s` with control characters spelled out (<TAB>, <LF>, <0xNN>), for failure messages.
+std::string visible(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c == '\t') {
+      out += "<TAB>";
+    } else if (c == '\n') {
+      out += "<LF>";
+    } else if (c < 0x20) {
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "<0x%02X>", c);
+      out += hex;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+std::string without_spaces(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    if (c != ' ') out += c;
+  return out;
+}
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int column(const std::string& name) const {
+    for (std::size_t k = 0; k < header.size(); ++k)
+      if (header[k] == name) return static_cast<int>(k);
+    return -1;
+  }
+};
+
+Csv read_csv(const fs::path& file) {
+  Csv csv;
+  const std::vector<std::string> lines = lines_of(read_all(file));
+  if (lines.empty()) return csv;
+  csv.header = split(lines[0], ',');
+  for (std::size_t i = 1; i < lines.size(); ++i) csv.rows.push_back(split(lines[i], ','));
+  return csv;
+}
+
+struct Result {
+  int status = -1;  // exit status; 128 + signal if it died of a signal; 124 on timeout
+  std::string out;
+  std::string err;
+};
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    root_ = fs::temp_directory_path() /
+            ("tide_cli_test_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(root_);
+    work_ = root_ / "work";
+    fs::create_directories(work_);
+    ASSERT_TRUE(fs::exists(tide_executable())) << tide_executable();
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // Runs `tide ARGS...` in work_ with stdin from /dev/null.
+  Result tide(const std::vector<std::string>& args) const {
+    const fs::path out = root_ / "stdout.txt", err = root_ / "stderr.txt";
+    std::string cmd = "cd ";
+    cmd += shell_quote(work_.string());
+    cmd += " && exec timeout 120 ";
+    cmd += shell_quote(tide_executable().string());
+    for (const std::string& a : args) {
+      cmd += ' ';
+      cmd += shell_quote(a);
+    }
+    cmd += " </dev/null >";
+    cmd += shell_quote(out.string());
+    cmd += " 2>";
+    cmd += shell_quote(err.string());
+    const int raw = std::system(cmd.c_str());
+    Result r;
+    if (raw == -1)
+      r.status = -1;
+    else if (WIFEXITED(raw))
+      r.status = WEXITSTATUS(raw);
+    else if (WIFSIGNALED(raw))
+      r.status = 128 + WTERMSIG(raw);
+    r.out = read_all(out);
+    r.err = read_all(err);
+    return r;
+  }
+
+  fs::path write(const std::string& name, const std::string& text) const {
+    const fs::path file = work_ / name;
+    std::ofstream(file) << text;
+    return file;
+  }
+
+  // Exit status 2 and exactly one line on stderr, containing every part.
+  static void expect_bad_input(const Result& r, std::initializer_list<std::string> parts) {
+    EXPECT_EQ(r.status, 2) << "stderr: " << r.err;
+    EXPECT_FALSE(r.err.empty());
+    EXPECT_EQ(lines_of(r.err).size(), 1u) << "one message expected, stderr:\n" << r.err;
+    for (const std::string& part : parts)
+      EXPECT_TRUE(contains(r.err, part)) << "'" << part << "' not in stderr: " << r.err;
+  }
+
+  // Every file below `dir` whose name contains ".tmp." (leftovers of unfinished writes).
+  static std::vector<std::string> temp_files(const fs::path& dir) {
+    std::vector<std::string> found;
+    if (!fs::exists(dir)) return found;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+      if (contains(e.path().filename().string(), ".tmp.")) found.push_back(e.path().string());
+    return found;
+  }
+
+  static std::vector<std::string> files_in(const fs::path& dir) {
+    std::vector<std::string> names;
+    if (!fs::exists(dir)) return names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path root_;
+  fs::path work_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Help and schema
+
+TEST_F(CliTest, MainHelpListsCommands) {
+  const Result r = tide({"--help"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "tide run")) << r.out;
+  EXPECT_TRUE(contains(r.out, "tide bench")) << r.out;
+}
+
+TEST_F(CliTest, RunHelpListsEveryContractFlag) {
+  const Result r = tide({"run", "--help"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  for (const char* flag :
+       {"--out", "--frames", "--threads", "--set", "--particle-format", "--quiet"})
+    EXPECT_TRUE(contains(r.out, flag)) << flag << " missing from:\n" << r.out;
+  for (const char* format : {"vtp", "csv", "none"}) EXPECT_TRUE(contains(r.out, format)) << format;
+}
+
+TEST_F(CliTest, BenchHelpListsItsFlags) {
+  const Result r = tide({"bench", "--help"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  for (const char* flag : {"--threads", "--frames", "--set", "--json"})
+    EXPECT_TRUE(contains(r.out, flag)) << flag << " missing from:\n" << r.out;
+}
+
+TEST_F(CliTest, RunSchemaListsEveryContractKey) {
+  const Result r = tide({"run", "--schema"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  for (const char* key :
+       {"domain.size", "domain.resolution", "gravity", "fluid.density", "fluid.viscosity",
+        "time.fps", "time.frames", "time.cfl", "method.transfer", "method.flip_ratio",
+        "solver.pressure.linear_solver", "solver.pressure.tolerance",
+        "solver.viscosity.linear_solver", "particles.per_cell", "particles.seed", "threads"})
+    EXPECT_TRUE(contains(r.out, key)) << key << " missing from the schema";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad input: exit 2, one message naming the file, line and key
+
+TEST_F(CliTest, MissingSceneFile) {
+  const fs::path missing = work_ / "no_such_scene.yaml";
+  expect_bad_input(tide({"run", missing.string(), "--quiet"}), {missing.string()});
+}
+
+TEST_F(CliTest, MalformedYaml) {
+  const fs::path file = write("malformed.yaml",
+                              "domain:\n"
+                              "  size: [2.0, 2.0]\n"
+                              "  resolution: [20, 20]]\n"
+                              "gravity: [0.0, -9.8]\n");
+  expect_bad_input(tide({"run", file.string(), "--quiet"}), {file.string() + ":3:"});
+}
+
+TEST_F(CliTest, UnknownKey) {
+  const fs::path file = write("unknown.yaml",
+                              "domain:\n"
+                              "  size: [2.0, 2.0]\n"
+                              "  resolution: [20, 20]\n"
+                              "  bogus: 3\n");
+  expect_bad_input(tide({"run", file.string(), "--quiet"}),
+                   {file.string() + ":4:", "domain.bogus"});
+}
+
+TEST_F(CliTest, WrongTypeForDensity) {
+  const fs::path file = write("wrong_type.yaml",
+                              "domain:\n"
+                              "  size: [2.0, 2.0]\n"
+                              "  resolution: [20, 20]\n"
+                              "fluid:\n"
+                              "  density: water\n");
+  const fs::path out = work_ / "never";
+  expect_bad_input(tide({"run", file.string(), "--out", out.string(), "--quiet"}),
+                   {file.string() + ":5:", "fluid.density", "water"});
+  EXPECT_FALSE(fs::exists(out)) << "bad input must not start writing output";
+}
+
+TEST_F(CliTest, NegativeResolution) {
+  const fs::path file = write("negative.yaml",
+                              "domain:\n"
+                              "  size: [2.0, 2.0]\n"
+                              "  resolution: [-20, 20]\n");
+  expect_bad_input(tide({"run", file.string(), "--quiet"}),
+                   {file.string() + ":3:", "domain.resolution"});
+}
+
+TEST_F(CliTest, UnknownFlag) {
+  expect_bad_input(tide({"run", kDamBreak, "--no-such-flag"}), {"--no-such-flag"});
+}
+
+TEST_F(CliTest, FramesNotAnInteger) {
+  expect_bad_input(tide({"run", kDamBreak, "--frames", "abc"}), {"--frames", "abc"});
+}
+
+TEST_F(CliTest, SetUnknownKey) {
+  expect_bad_input(tide({"run", kDamBreak, "--set", "nokey=1", "--quiet"}), {"--set", "nokey"});
+}
+
+TEST_F(CliTest, SetQuadtreeIsNotImplementedYet) {
+  const fs::path out = work_ / "quadtree_out";
+  const Result r = tide({"run", kDamBreak, "--set", "domain.grid=quadtree", "--set", kSmall,
+                         "--frames", "1", "--out", out.string(), "--quiet"});
+  expect_bad_input(r, {"not implemented yet"});
+  EXPECT_TRUE(temp_files(out).empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// A short run and its output directory
+
+TEST_F(CliTest, ShortRunWritesTheOutputDirectory) {
+  const fs::path out = work_ / "run";
+  const Result r =
+      tide({"run", kDamBreak, "--frames", "3", "--out", out.string(), "--set", kSmall, "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "") << "--quiet: stderr must be empty on success";
+
+  // scene.yaml: fully resolved, with the overrides and flags applied.
+  const std::string scene = read_all(out / "scene.yaml");
+  ASSERT_FALSE(scene.empty());
+  EXPECT_EQ(without_spaces(yaml_value(scene, "domain.resolution")), "[40,40]") << scene;
+  EXPECT_EQ(yaml_value(scene, "time.frames"), "3") << scene;
+  EXPECT_EQ(fs::path(yaml_value(scene, "output.dir")), out) << scene;
+  for (const char* key : {"solver.pressure.linear_solver", "solver.pressure.tolerance",
+                          "method.transfer", "fluid.viscosity", "particles.per_cell", "threads"})
+    EXPECT_NE(yaml_value(scene, key), "") << key << " not resolved in:\n" << scene;
+
+  // stats.csv: the contract's columns first, frames 0..3, frame 0 the initial state at t = 0.
+  const Csv stats = read_csv(out / "stats.csv");
+  ASSERT_GE(stats.header.size(), kContractStatsColumns.size());
+  for (std::size_t k = 0; k < kContractStatsColumns.size(); ++k)
+    EXPECT_EQ(stats.header[k], kContractStatsColumns[k]) << "column " << k;
+  const std::string first_line = lines_of(read_all(out / "stats.csv")).at(0);
+  EXPECT_EQ(first_line.rfind(
+                "frame,time,substeps,particles,wall_ms,pressure_iterations,pressure_residual,"
+                "divergence_max,max_speed,kinetic_energy,fluid_volume",
+                0),
+            0u)
+      << first_line;
+  ASSERT_EQ(stats.rows.size(), 4u);
+  long particles = -1;
+  for (std::size_t f = 0; f < stats.rows.size(); ++f) {
+    SCOPED_TRACE("frame row " + std::to_string(f));
+    const std::vector<std::string>& row = stats.rows[f];
+    ASSERT_EQ(row.size(), stats.header.size());
+    EXPECT_EQ(row[0], std::to_string(f));
+    EXPECT_NEAR(std::stod(row[1]), f / 60.0, 1e-7);
+    if (f == 0) {
+      EXPECT_EQ(row[1], "0");
+      particles = std::stol(row[3]);
+      EXPECT_GT(particles, 0);
+    } else {
+      EXPECT_GE(std::stol(row[2]), 1) << "substeps";
+      EXPECT_EQ(std::stol(row[3]), particles);
+      EXPECT_GT(std::stod(row[9]), 0.0) << "kinetic energy once the column falls";
+    }
+    EXPECT_GT(std::stod(row[10]), 0.0) << "fluid volume";
+  }
+
+  // particles/00000.vtp .. 00003.vtp, whole files with every particle.
+  EXPECT_EQ(files_in(out / "particles"),
+            (std::vector<std::string>{"00000.vtp", "00001.vtp", "00002.vtp", "00003.vtp"}));
+  for (const std::string& name : files_in(out / "particles")) {
+    const std::string vtp = read_all(out / "particles" / name);
+    EXPECT_TRUE(contains(vtp, "NumberOfPoints=\"" + std::to_string(particles) + "\"")) << name;
+    EXPECT_TRUE(contains(vtp.substr(vtp.size() > 32 ? vtp.size() - 32 : 0), "</VTKFile>"))
+        << name;
+  }
+  EXPECT_TRUE(temp_files(out).empty());
+
+  // The resolved scene is itself a valid scene that resolves to the same config.
+  const fs::path out2 = work_ / "rerun";
+  const Result r2 =
+      tide({"run", (out / "scene.yaml").string(), "--frames", "0", "--out", out2.string()});
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  EXPECT_EQ(read_csv(out2 / "stats.csv").rows.size(), 1u);
+  EXPECT_EQ(files_in(out2 / "particles"), (std::vector<std::string>{"00000.vtp"}));
+  const std::string scene2 = read_all(out2 / "scene.yaml");
+  const std::vector<std::string> a = lines_of(scene), b = lines_of(scene2);
+  ASSERT_EQ(a.size(), b.size()) << scene << "\n---\n" << scene2;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i] == b[i] || (a[i].rfind("#", 0) == 0 && b[i].rfind("#", 0) == 0)) continue;
+    const std::string key = trim(a[i].substr(0, a[i].find(':')));
+    EXPECT_TRUE(key == "frames" || key == "dir") << "line " << i + 1 << ": '" << a[i]
+                                                 << "' became '" << b[i] << "'";
+  }
+  EXPECT_EQ(read_all(out2 / "particles" / "00000.vtp"), read_all(out / "particles" / "00000.vtp"))
+      << "same scene, same seed: the same initial particles";
+}
+
+TEST_F(CliTest, ParticleFormatCsv) {
+  const fs::path out = work_ / "csv out";  // a space in the path, too
+  const Result r = tide({"run", kDamBreak, "--frames", "1", "--out", out.string(), "--set", kSmall,
+                         "--particle-format", "csv", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(files_in(out / "particles"), (std::vector<std::string>{"00000.csv", "00001.csv"}));
+  const Csv particles = read_csv(out / "particles" / "00000.csv");
+  EXPECT_EQ(particles.header, (std::vector<std::string>{"x", "y", "u", "v"}));
+  const Csv stats = read_csv(out / "stats.csv");
+  ASSERT_FALSE(stats.rows.empty());
+  EXPECT_EQ(particles.rows.size(), std::stoul(stats.rows[0][3]));
+  for (const auto& row : particles.rows) ASSERT_EQ(row.size(), 4u);
+  EXPECT_EQ(yaml_value(read_all(out / "scene.yaml"), "output.particle_format"), "csv");
+  EXPECT_TRUE(temp_files(out).empty());
+}
+
+TEST_F(CliTest, ParticleFormatNone) {
+  const fs::path out = work_ / "none";
+  const Result r = tide({"run", kDamBreak, "--frames", "1", "--out", out.string(), "--set", kSmall,
+                         "--particle-format", "none", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(files_in(out / "particles").empty());
+  EXPECT_EQ(read_csv(out / "stats.csv").rows.size(), 2u);
+  EXPECT_TRUE(fs::exists(out / "scene.yaml"));
+  EXPECT_TRUE(temp_files(out).empty());
+}
+
+TEST_F(CliTest, SetOverridesAreAcceptedAndResolved) {
+  const fs::path out = work_ / "overrides";
+  const Result r = tide({"run", kDamBreak, "--frames", "2", "--out", out.string(), "--set", kSmall,
+                         "--set", "method.transfer=pic", "--set", "fluid.viscosity=0.05", "--set",
+                         "solver.pressure.linear_solver=cg", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string scene = read_all(out / "scene.yaml");
+  EXPECT_EQ(yaml_value(scene, "method.transfer"), "pic") << scene;
+  EXPECT_DOUBLE_EQ(std::stod(yaml_value(scene, "fluid.viscosity")), 0.05) << scene;
+  EXPECT_EQ(yaml_value(scene, "solver.pressure.linear_solver"), "cg") << scene;
+  EXPECT_EQ(read_csv(out / "stats.csv").rows.size(), 3u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pressure solve that does not converge
+
+TEST_F(CliTest, NonConvergenceFailExitsThreeNamingFrameSubstepAndStage) {
+  const fs::path out = work_ / "fail";
+  const Result r = tide({"run", kDamBreak, "--frames", "2", "--out", out.string(), "--set", kSmall,
+                         "--set", "solver.pressure.max_iterations=1", "--set",
+                         "solver.pressure.on_nonconvergence=fail", "--quiet"});
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("frame [0-9]+"))) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("substep [0-9]+"))) << r.err;
+  EXPECT_TRUE(contains(r.err, "pressure")) << r.err;
+  // What was written before the failure is complete: the resolved scene and frame 0.
+  EXPECT_TRUE(fs::exists(out / "scene.yaml"));
+  const Csv stats = read_csv(out / "stats.csv");
+  ASSERT_FALSE(stats.rows.empty());
+  EXPECT_EQ(stats.rows[0][0], "0");
+  for (const auto& row : stats.rows) EXPECT_EQ(row.size(), stats.header.size());
+  EXPECT_TRUE(fs::exists(out / "particles" / "00000.vtp"));
+  EXPECT_TRUE(temp_files(out).empty());
+}
+
+TEST_F(CliTest, NonConvergenceWarnContinuesAndFlagsStats) {
+  const fs::path out = work_ / "warn";
+  const Result r = tide({"run", kDamBreak, "--frames", "2", "--out", out.string(), "--set", kSmall,
+                         "--set", "solver.pressure.max_iterations=1", "--set",
+                         "solver.pressure.on_nonconvergence=warn", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  bool warned = false;
+  for (const std::string& line : lines_of(r.err))
+    warned = warned || (contains(line, "warning") && contains(line, "pressure"));
+  EXPECT_TRUE(warned) << "stderr: " << r.err;
+  const Csv stats = read_csv(out / "stats.csv");
+  const int converged = stats.column("pressure_converged");
+  ASSERT_GE(converged, 0) << "no pressure_converged column";
+  ASSERT_EQ(stats.rows.size(), 3u);
+  bool flagged = false;
+  for (std::size_t f = 1; f < stats.rows.size(); ++f) flagged = flagged || stats.rows[f][converged] == "0";
+  EXPECT_TRUE(flagged);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Progress on stderr
+
+TEST_F(CliTest, ProgressIsPlainLinesWhenStderrIsNotATerminal) {
+  const Result r =
+      tide({"run", kDamBreak, "--frames", "3", "--out", (work_ / "p").string(), "--set", kSmall});
+  ASSERT_EQ(r.status, 0) << r.err;
+  bool frame_line = false;
+  for (const std::string& line : lines_of(r.err)) frame_line = frame_line || contains(line, "frame");
+  EXPECT_TRUE(frame_line) << "stderr: " << r.err;
+  EXPECT_FALSE(contains(r.err, "\r")) << "no carriage returns when not a terminal";
+  EXPECT_FALSE(contains(r.err, "\033")) << "no escape sequences when not a terminal";
+}
+
+TEST_F(CliTest, QuietSilencesStderrOnSuccess) {
+  const Result r = tide({"run", kDamBreak, "--frames", "3", "--out", (work_ / "q").string(),
+                         "--set", kSmall, "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+}
+
+// ---------------------------------------------------------------------------------------------
+// --out is a path, taken literally
+
+TEST_F(CliTest, OutDirWithBackslashIsTakenLiterally) {
+  const std::string name = "dir\\tname";  // a backslash, then 't': not a TAB
+  const Result r =
+      tide({"run", kDamBreak, "--frames", "0", "--out", name, "--set", kSmall, "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(work_ / name / "stats.csv"))
+      << "output went elsewhere; --out '" << visible(name) << "', work dir holds: "
+      << [&] {
+           std::string all;
+           for (const std::string& f : files_in(work_)) all += " '" + visible(f) + "'";
+           return all;
+         }();
+}
+
+TEST_F(CliTest, OutDirWithDoubleQuoteIsTakenLiterally) {
+  const std::string name = "say\"cheese";
+  const Result r =
+      tide({"run", kDamBreak, "--frames", "0", "--out", name, "--set", kSmall, "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(work_ / name / "stats.csv"))
+      << "output went elsewhere; --out '" << visible(name) << "', work dir holds: "
+      << [&] {
+           std::string all;
+           for (const std::string& f : files_in(work_)) all += " '" + visible(f) + "'";
+           return all;
+         }();
+}
+
+// ---------------------------------------------------------------------------------------------
+// tide bench
+
+TEST_F(CliTest, BenchPrintsEveryStageAndWritesJson) {
+  const fs::path json = work_ / "bench.json";
+  const Result r = tide({"bench", kDamBreak, "--threads", "1,2", "--frames", "2", "--set", kSmall,
+                         "--json", json.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* stage : {"transfer_to_grid", "forces", "viscosity", "boundary", "pressure",
+                            "extrapolation", "transfer_to_particles", "advection", "total"})
+    EXPECT_TRUE(contains(r.out, stage)) << stage << " missing from:\n" << r.out;
+  const std::string text = read_all(json);
+  EXPECT_TRUE(contains(text, "\"runs\"")) << text;
+  EXPECT_TRUE(std::regex_search(text, std::regex("\"threads\": *1\\b"))) << text;
+  EXPECT_TRUE(std::regex_search(text, std::regex("\"threads\": *2\\b"))) << text;
+  EXPECT_FALSE(fs::exists(work_ / "out")) << "bench writes no run output";
+  EXPECT_TRUE(temp_files(work_).empty());
+}
+
+}  // namespace

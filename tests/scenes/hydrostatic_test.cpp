@@ -1,1 +1,62 @@
-// placeholder: being written
+// The resting pool (configs/hydrostatic.yaml: 200 x 200, depth 0.5 m, 4 s) must stay at rest.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenes/scene_test_util.h"
+
+namespace tide {
+namespace {
+
+struct SpeedHistory {
+  double first_half_max = 0.0;
+  double second_half_max = 0.0;
+  double second_half_first_quarter_max = 0.0;  // frames 50%..75%
+  double second_half_last_quarter_max = 0.0;   // frames 75%..100%
+};
+
+SpeedHistory run_pool(const std::vector<std::string>& overrides) {
+  Simulation sim(testing::bundled_scene("hydrostatic", overrides));
+  const int frames = sim.config().time.frames;
+  EXPECT_EQ(frames, 240);  // 4 s at 60 fps
+  SpeedHistory h;
+  for (int f = 1; f <= frames; ++f) {
+    sim.advance_frame();
+    const double v = sim.measure().max_speed;
+    EXPECT_TRUE(std::isfinite(v));
+    if (f <= frames / 2) {
+      h.first_half_max = std::max(h.first_half_max, v);
+    } else {
+      h.second_half_max = std::max(h.second_half_max, v);
+      (f <= 3 * frames / 4 ? h.second_half_first_quarter_max : h.second_half_last_quarter_max) =
+          std::max(f <= 3 * frames / 4 ? h.second_half_first_quarter_max
+                                       : h.second_half_last_quarter_max,
+                   v);
+    }
+  }
+  return h;
+}
+
+TEST(HydrostaticPool, LatticeSeededPoolStaysAtRestBelow1e4MetresPerSecond) {
+  const SpeedHistory h = run_pool({"particles.seeding=lattice"});
+  EXPECT_LT(h.first_half_max, 1e-4);
+  EXPECT_LT(h.second_half_max, 1e-4);
+}
+
+TEST(HydrostaticPool, JitteredPoolStaysBelowFivePercentOfTheGravityWaveSpeedAndDoesNotGrow) {
+  const SceneConfig config = testing::bundled_scene("hydrostatic");
+  ASSERT_EQ(config.particles.pattern, SeedingPattern::kJittered);  // the default seeding
+  const double dx = config.grid.domain.size().x() / config.grid.resolution[0];
+  const double bound = 0.05 * std::sqrt(config.step.gravity.norm() * dx);  // 0.0157 m/s
+  const SpeedHistory h = run_pool({});
+  EXPECT_LT(h.first_half_max, bound);
+  EXPECT_LT(h.second_half_max, bound);
+  // Not growing over the second half: its last quarter is no faster than its first.
+  EXPECT_LE(h.second_half_last_quarter_max, h.second_half_first_quarter_max);
+  RecordProperty("first_half_max_speed", std::to_string(h.first_half_max));
+  RecordProperty("second_half_max_speed", std::to_string(h.second_half_max));
+}
+
+}  // namespace
+}  // namespace tide

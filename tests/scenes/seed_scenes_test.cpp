@@ -1,1 +1,97 @@
-// placeholder: being written
+// The seed's four scenes (configs/, seed Table 1): every frame of all 480 is finite, inside the
+// domain, outside solids, with a constant particle count and the fluid volume within 3% of its
+// start; and the physics the seed shows: FLIP keeps more energy than PIC, viscosity slows the
+// dam-break surge.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "scenes/scene_test_util.h"
+
+namespace tide {
+namespace {
+
+class SeedScene : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SeedScene, RunsAll480FramesFiniteInsideWithConstantCountAndVolumeWithin3Percent) {
+  Simulation sim(testing::bundled_scene(GetParam(), {"output.particle_format=none"}));
+  const SceneConfig& config = sim.config();
+  ASSERT_EQ(config.time.frames, 480);
+  ASSERT_EQ(config.grid.resolution[0], 200);
+  ASSERT_EQ(config.grid.resolution[1], 200);
+  const std::size_t count = sim.state().particles.size();
+  const double volume0 = sim.measure().fluid_volume;
+  const Box2 box = sim.grid().domain();
+  double worst_drift = 0.0;
+  for (int f = 1; f <= config.time.frames; ++f) {
+    sim.advance_frame();
+    const Particles& p = sim.state().particles;
+    ASSERT_EQ(p.size(), count) << "frame " << f;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec2& x = p.position[i];
+      ASSERT_TRUE(std::isfinite(x.x()) && std::isfinite(x.y()) &&
+                  std::isfinite(p.velocity[i].x()) && std::isfinite(p.velocity[i].y()))
+          << "frame " << f << " particle " << i;
+      ASSERT_TRUE(x.x() > box.min.x() && x.x() < box.max.x() && x.y() > box.min.y() &&
+                  x.y() < box.max.y())
+          << "frame " << f << " particle " << i << " at " << x.transpose();
+      ASSERT_GE(sim.solids().collider_distance(x), 0.0) << "frame " << f << " particle " << i;
+    }
+    const double drift = sim.measure().fluid_volume / volume0 - 1.0;
+    worst_drift = std::max(worst_drift, std::abs(drift));
+    ASSERT_LT(std::abs(drift), 0.03) << "frame " << f;
+  }
+  RecordProperty("worst_volume_drift_percent", std::to_string(100 * worst_drift));
+  std::printf("%s: %zu particles, worst fluid volume drift %.2f%%\n", GetParam(), count,
+              100 * worst_drift);
+}
+
+TEST_P(SeedScene, ParticleCountIsWithin5PercentOfTheSeeds) {
+  const std::map<std::string, double> seed_counts{{"dam_break", 10500},
+                                                  {"dam_break_viscous", 10500},
+                                                  {"double_dam_break", 22051},
+                                                  {"water_drop", 25073}};
+  Simulation sim(testing::bundled_scene(GetParam()));
+  const double n = static_cast<double>(sim.state().particles.size());
+  EXPECT_NEAR(n / seed_counts.at(GetParam()), 1.0, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(SeedTable1, SeedScene,
+                         ::testing::Values("dam_break", "dam_break_viscous", "double_dam_break",
+                                           "water_drop"),
+                         [](const auto& info) { return std::string(info.param); });
+
+double kinetic_energy_at(const std::string& scene, const std::vector<std::string>& overrides,
+                         int frames) {
+  Simulation sim(testing::bundled_scene(scene, overrides));
+  for (int f = 0; f < frames; ++f) sim.advance_frame();
+  return sim.measure().kinetic_energy;
+}
+
+TEST(DamBreak, FlipKeepsMoreKineticEnergyThanPicAtOneSecond) {
+  const double flip = kinetic_energy_at("dam_break", {"method.transfer=flip"}, 60);
+  const double pic = kinetic_energy_at("dam_break", {"method.transfer=pic"}, 60);
+  RecordProperty("flip_kinetic_energy", std::to_string(flip));
+  RecordProperty("pic_kinetic_energy", std::to_string(pic));
+  EXPECT_GT(flip, pic);
+}
+
+TEST(DamBreak, ViscousFrontIsBehindTheInviscidOneAtHalfASecond) {
+  auto front_at_half_second = [](const std::string& scene) {
+    Simulation sim(testing::bundled_scene(scene));
+    for (int f = 0; f < 30; ++f) sim.advance_frame();  // 0.5 s at 60 fps
+    const double h = sim.grid().min_cell_size();
+    return testing::front_position(sim.state().particles, sim.grid().domain().min.y(), 2.0 * h);
+  };
+  const double inviscid = front_at_half_second("dam_break");
+  const double viscous = front_at_half_second("dam_break_viscous");
+  RecordProperty("inviscid_front_m", std::to_string(inviscid));
+  RecordProperty("viscous_front_m", std::to_string(viscous));
+  EXPECT_LT(viscous, inviscid);
+}
+
+}  // namespace
+}  // namespace tide

@@ -1,1 +1,241 @@
-// placeholder: being written
+// The solid boundary stage (solvers/solid_boundary.h): the friction law of the seed's Eq. (10)
+// and the constraint of solid faces after extrapolation.
+//
+// On an 8 x 8 grid over [0,1]^2 without colliders, the faces within one cell of a wall are the
+// tangential ones half a cell from it: x-faces in the bottom / top row (normals (0, +-1)) and
+// y-faces in the left / right column (normals (+-1, 0)). At a bottom-row x-face (i h, h/2) the
+// interpolated normal component is the mean of the four y-faces (i-1, 0), (i, 0), (i-1, 1),
+// (i, 1); at a right-column y-face ((nx - 1/2) h, j h) it is the mean of x-faces
+// (nx-1, j-1), (nx, j-1), (nx-1, j), (nx, j). Two of each four are wall faces.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <set>
+
+#include "grids/mac_grid.h"
+#include "grids/solid_geometry.h"
+#include "solvers/solid_boundary.h"
+
+namespace tide {
+namespace {
+
+const Box2 kUnit{Vec2(0.0, 0.0), Vec2(1.0, 1.0)};
+
+enum class Side { kNone, kFloor, kCeiling, kLeft, kRight };
+
+Side side_of(const MacGrid& g, FaceId f) {
+  const auto [i, j] = g.face_ij(f);
+  if (g.face_axis(f) == Axis::kX) {
+    if (i == 0 || i == g.nx()) return Side::kNone;  // wall faces themselves
+    if (j == 0) return Side::kFloor;
+    if (j == g.ny() - 1) return Side::kCeiling;
+  } else {
+    if (j == 0 || j == g.ny()) return Side::kNone;
+    if (i == 0) return Side::kLeft;
+    if (i == g.nx() - 1) return Side::kRight;
+  }
+  return Side::kNone;
+}
+
+bool is_wall_face(const MacGrid& g, FaceId f) {
+  const auto [i, j] = g.face_ij(f);
+  return g.face_axis(f) == Axis::kX ? (i == 0 || i == g.nx()) : (j == 0 || j == g.ny());
+}
+
+// (u0, v0) on every face; wall faces set to `wall` (u0/v0 themselves, or 0 as after
+// constrain_solid_faces).
+FaceField uniform(const MacGrid& g, double u0, double v0, bool walls_zero) {
+  FaceField u(g.num_faces());
+  for (FaceId f = 0; f < g.num_faces(); ++f) {
+    u[f] = g.face_axis(f) == Axis::kX ? u0 : v0;
+    if (walls_zero && is_wall_face(g, f)) u[f] = 0.0;
+  }
+  return u;
+}
+
+TEST(SolidGeometry, NearWallFacesAreTheTangentialFacesHalfACellFromAWall) {
+  // The precondition of the hand-computed values below.
+  const MacGrid g(kUnit, 8, 8);
+  const SolidGeometry solids = build_solid_geometry(g, {});
+  std::set<FaceId> expected;
+  for (FaceId f = 0; f < g.num_faces(); ++f)
+    if (side_of(g, f) != Side::kNone) expected.insert(f);
+  ASSERT_EQ(expected.size(), 28u);
+  std::set<FaceId> got;
+  for (const NearSolidFace& nf : solids.near_solid_faces) {
+    got.insert(nf.face);
+    const Vec2 want = side_of(g, nf.face) == Side::kFloor     ? Vec2(0, 1)
+                      : side_of(g, nf.face) == Side::kCeiling ? Vec2(0, -1)
+                      : side_of(g, nf.face) == Side::kLeft    ? Vec2(1, 0)
+                                                              : Vec2(-1, 0);
+    EXPECT_EQ(nf.normal, want) << nf.face;
+  }
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(solids.wall_faces.size(), 2u * 8u + 2u * 8u);  // x = 0, 1 and y = 0, 1
+}
+
+TEST(ApplyFriction, ZeroFrictionLeavesTheFieldBitwiseUntouched) {
+  const MacGrid g(kUnit, 8, 8);
+  const SolidGeometry solids = build_solid_geometry(g, {Shape::circle(Vec2(0.5, 0.5), 0.2)});
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> v(-1.0, 1.0);
+  FaceField u(g.num_faces());
+  for (FaceId f = 0; f < g.num_faces(); ++f) u[f] = v(rng);
+  const FaceField before = u;
+  apply_friction(g, solids, 0.0, u);
+  EXPECT_EQ(std::memcmp(u.data(), before.data(), sizeof(double) * u.size()), 0);
+}
+
+TEST(ApplyFriction, FiniteFrictionReducesTheTangentialSpeedByLambdaTimesThePressingSpeed) {
+  // Uniform (u0, v0) = (2, -1), lambda = 0.2: fluid presses into the floor (v_n = -1 < 0) and
+  // into the right wall (v_n = -u0 < 0); it moves away from the ceiling and the left wall.
+  //   walls carrying the uniform field: floor v_n = -1   -> u = 2 - 0.2 * 1   = 1.8
+  //                                      right v_n = -2   -> |v| = 1 - 0.2 * 2 = 0.6
+  //   walls zeroed (two of the four interpolation samples are 0, so v_n is halved):
+  //                                      floor v_n = -0.5 -> u = 2 - 0.2 * 0.5 = 1.9
+  //                                      right v_n = -1   -> |v| = 1 - 0.2 * 1 = 0.8
+  // Faces moving away and all other faces are untouched bitwise.
+  const MacGrid g(kUnit, 8, 8);
+  const SolidGeometry solids = build_solid_geometry(g, {});
+  const double lambda = 0.2;
+  for (bool walls_zero : {false, true}) {
+    SCOPED_TRACE(walls_zero ? "walls zero" : "walls uniform");
+    FaceField u = uniform(g, 2.0, -1.0, walls_zero);
+    const FaceField before = u;
+    apply_friction(g, solids, lambda, u);
+    const double floor_u = walls_zero ? 1.9 : 1.8;
+    const double right_v = walls_zero ? -0.8 : -0.6;
+    for (FaceId f = 0; f < g.num_faces(); ++f) {
+      switch (side_of(g, f)) {
+        case Side::kFloor: EXPECT_NEAR(u[f], floor_u, 1e-14) << f; break;
+        case Side::kRight: EXPECT_NEAR(u[f], right_v, 1e-14) << f; break;
+        default: EXPECT_EQ(u[f], before[f]) << f;  // ceiling, left wall, interior, walls
+      }
+    }
+  }
+}
+
+TEST(ApplyFriction, LargeFrictionStopsButNeverReversesTheTangentialMotion) {
+  // lambda = 5 would reduce the speed below zero: the law clamps at 0. Infinite friction stops
+  // the tangential motion of fluid pressing in and still leaves fluid moving away untouched.
+  const MacGrid g(kUnit, 8, 8);
+  const SolidGeometry solids = build_solid_geometry(g, {});
+  for (double lambda : {5.0, std::numeric_limits<double>::infinity()}) {
+    SCOPED_TRACE(lambda);
+    FaceField u = uniform(g, 2.0, -1.0, true);
+    const FaceField before = u;
+    apply_friction(g, solids, lambda, u);
+    for (FaceId f = 0; f < g.num_faces(); ++f) {
+      const Side s = side_of(g, f);
+      if (s == Side::kFloor || s == Side::kRight)
+        EXPECT_EQ(u[f], 0.0) << f;
+      else
+        EXPECT_EQ(u[f], before[f]) << f;
+    }
+  }
+}
+
+TEST(ApplyFriction, FluidMovingAwayFromEveryWallIsUntouched) {
+  // The flow converging on the centre, u = 1/2 - x, v = 1/2 - y: at every near-wall face the
+  // interpolated normal component points away from the wall (v_n > 0), so even infinite
+  // friction leaves the field bitwise untouched.
+  const MacGrid g(kUnit, 8, 8);
+  const SolidGeometry solids = build_solid_geometry(g, {});
+  FaceField u(g.num_faces());
+  for (FaceId f = 0; f < g.num_faces(); ++f) {
+    const Vec2 x = g.face_center(f);
+    u[f] = g.face_axis(f) == Axis::kX ? 0.5 - x.x() : 0.5 - x.y();
+  }
+  const FaceField before = u;
+  apply_friction(g, solids, std::numeric_limits<double>::infinity(), u);
+  EXPECT_EQ(std::memcmp(u.data(), before.data(), sizeof(double) * u.size()), 0);
+}
+
+TEST(ApplyFriction, CircleColliderUsesTheRadialNormal) {
+  // Uniform (u0, v0) everywhere, so the interpolated velocity at every face is (u0, v0). At each
+  // near-collider face the stored normal is the radial unit vector (to 1e-6, finite differences)
+  // and the face gets v_n n + max(1 - lambda max(-v_n, 0) / |v_t|, 0) v_t, own component.
+  const MacGrid g(kUnit, 32, 32);
+  const Vec2 c(0.5, 0.5);
+  const SolidGeometry solids = build_solid_geometry(g, {Shape::circle(c, 0.2)});
+  const Vec2 v(1.2, -0.7);
+  const double lambda = 0.6;
+  FaceField u = uniform(g, v.x(), v.y(), false);
+  const FaceField before = u;
+  apply_friction(g, solids, lambda, u);
+  std::set<FaceId> near;
+  int pressing = 0, away = 0;
+  for (const NearSolidFace& nf : solids.near_solid_faces) {
+    near.insert(nf.face);
+    const Vec2 x = g.face_center(nf.face);
+    const double to_wall = std::min({x.x(), 1.0 - x.x(), x.y(), 1.0 - x.y()});
+    Vec2 n = nf.normal;  // a wall's normal (checked in the 8 x 8 test) ...
+    if ((x - c).norm() - 0.2 < to_wall) {  // ... unless the collider is nearer: radial
+      n = (x - c).normalized();
+      EXPECT_NEAR((nf.normal - n).norm(), 0.0, 1e-6) << nf.face;
+    }
+    const double vn = v.dot(n);
+    const Vec2 vt = v - vn * n;
+    const double scale = std::max(1.0 - lambda * std::max(-vn, 0.0) / vt.norm(), 0.0);
+    const int a = axis_index(g.face_axis(nf.face));
+    EXPECT_NEAR(u[nf.face], vn * n[a] + scale * vt[a], 1e-6) << nf.face;
+    (vn < 0.0 ? pressing : away)++;
+  }
+  EXPECT_GT(pressing, 10);
+  EXPECT_GT(away, 10);
+  for (FaceId f = 0; f < g.num_faces(); ++f)
+    if (!near.count(f)) { EXPECT_EQ(u[f], before[f]) << f; }
+}
+
+TEST(ConstrainSolidFaces, ZeroesWallFacesAndRemovesTheNormalPartInsideColliders) {
+  const MacGrid g(kUnit, 32, 32);
+  const Vec2 c(0.5, 0.5);
+  const SolidGeometry solids = build_solid_geometry(g, {Shape::circle(c, 0.2)});
+  ASSERT_FALSE(solids.collider_interior_faces.empty());
+  // Walls: a random field; every wall face becomes 0.
+  {
+    const SolidGeometry walls_only = build_solid_geometry(g, {});
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> r(-1.0, 1.0);
+    FaceField u(g.num_faces());
+    for (FaceId f = 0; f < g.num_faces(); ++f) u[f] = r(rng);
+    const FaceField before = u;
+    constrain_solid_faces(g, walls_only, u);
+    for (FaceId f = 0; f < g.num_faces(); ++f) {
+      if (is_wall_face(g, f))
+        EXPECT_EQ(u[f], 0.0) << f;
+      else
+        EXPECT_EQ(u[f], before[f]) << f;
+    }
+  }
+  // Collider: uniform (u0, v0) (walls included); each interior face gets the tangential part
+  // of (u0, v0) about its normal, all computed from the field before the call (a face updated
+  // earlier must not change a later face's interpolated velocity).
+  const Vec2 v(0.9, 1.4);
+  FaceField u = uniform(g, v.x(), v.y(), false);
+  const FaceField before = u;
+  constrain_solid_faces(g, solids, u);
+  std::set<FaceId> inside;
+  for (const NearSolidFace& nf : solids.collider_interior_faces) {
+    inside.insert(nf.face);
+    EXPECT_EQ(solids.face_fluid_fraction[nf.face], 0.0);
+    const Vec2 t = v - v.dot(nf.normal) * nf.normal;
+    EXPECT_NEAR(u[nf.face], t[axis_index(g.face_axis(nf.face))], 1e-14) << nf.face;
+    EXPECT_NEAR((nf.normal - (g.face_center(nf.face) - c).normalized()).norm(), 0.0, 1e-6);
+  }
+  for (FaceId f = 0; f < g.num_faces(); ++f) {
+    if (is_wall_face(g, f)) {
+      EXPECT_EQ(u[f], 0.0) << f;
+    } else if (!inside.count(f)) {
+      EXPECT_EQ(u[f], before[f]) << f;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tide

@@ -1,1 +1,174 @@
-// placeholder: being written
+// Implicit (backward-Euler) viscosity on faces (solvers/viscosity.h).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <string>
+
+#include "grids/mac_grid.h"
+#include "grids/solid_geometry.h"
+#include "solvers/linear_solver_registry.h"
+#include "solvers/viscosity.h"
+
+namespace tide {
+namespace {
+
+const Box2 kUnit{Vec2(0.0, 0.0), Vec2(1.0, 1.0)};
+
+std::unique_ptr<LinearSolver> solver(double tolerance) {
+  return make_linear_solver(
+      LinearSolverConfig{.name = "cg", .tolerance = tolerance, .max_iterations = 5000});
+}
+
+CellField phi_of(const Grid& grid, const Shape& liquid) {
+  CellField phi(grid.num_cells());
+  for (CellId c = 0; c < grid.num_cells(); ++c) phi[c] = liquid.signed_distance(grid.cell_center(c));
+  return phi;
+}
+
+// Liquid in the cells with i in [i0, i1], j in [j0, j1] (phi -1 there, +1 elsewhere).
+CellField block_phi(const MacGrid& grid, Index i0, Index i1, Index j0, Index j1) {
+  CellField phi = CellField::Ones(grid.num_cells());
+  for (Index j = j0; j <= j1; ++j)
+    for (Index i = i0; i <= i1; ++i) phi[grid.cell(i, j)] = -1.0;
+  return phi;
+}
+
+TEST(AssembleViscositySystem, MatrixIsExactlySymmetricWithUnitDominatedDiagonal) {
+  // Pool + drop + a circle collider (Dirichlet neighbours), both wall conditions. Checked:
+  // A == A^T bitwise; diagonal >= 1; by hand, a bulk face has diagonal 1 + 4c and four -c
+  // entries with c = dt nu / h^2; the right-hand side is the old velocity (static solids).
+  const MacGrid grid(kUnit, 32, 32);
+  const SolidGeometry solids = build_solid_geometry(grid, {Shape::circle(Vec2(0.7, 0.2), 0.1)});
+  const CellField phi = phi_of(grid, Shape::union_of({Shape::box(Vec2(-1, -1), Vec2(2, 0.41)),
+                                                      Shape::circle(Vec2(0.35, 0.72), 0.14)}));
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> v(-1.0, 1.0);
+  FaceField u(grid.num_faces());
+  for (FaceId f = 0; f < grid.num_faces(); ++f) u[f] = v(rng);
+  const double dt = 0.02, mu = 3.0, rho = 1000.0;
+  const double c = dt * mu / rho * 32.0 * 32.0;
+  for (bool no_slip : {false, true}) {
+    SCOPED_TRACE(no_slip ? "no-slip" : "free-slip");
+    const ViscositySystem sys = assemble_viscosity_system(
+        grid, solids, phi, u, dt, {.viscosity = mu, .density = rho, .no_slip_walls = no_slip});
+    const Index n = static_cast<Index>(sys.row_face.size());
+    ASSERT_GT(n, 800);
+    ASSERT_EQ(sys.matrix.rows(), n);
+    int bulk = 0;
+    for (Index row = 0; row < n; ++row) {
+      EXPECT_EQ(sys.rhs[row], u[sys.row_face[row]]);
+      if (row > 0) { EXPECT_LT(sys.row_face[row - 1], sys.row_face[row]); }
+      double diagonal = 0.0;
+      for (SparseMatrix::InnerIterator it(sys.matrix, row); it; ++it) {
+        EXPECT_EQ(it.value(), sys.matrix.coeff(it.col(), row)) << row << " " << it.col();
+        if (it.col() == row) diagonal = it.value();
+        else { EXPECT_LT(it.value(), 0.0); }
+      }
+      EXPECT_GE(diagonal, 1.0) << row;
+      const auto [i, j] = grid.face_ij(sys.row_face[row]);
+      if (grid.face_axis(sys.row_face[row]) == Axis::kX && i == 12 && j == 6) {
+        ++bulk;
+        EXPECT_NEAR(diagonal, 1.0 + 4.0 * c, 1e-14);
+        EXPECT_EQ(sys.matrix.row(row).nonZeros(), 5);
+        for (SparseMatrix::InnerIterator it(sys.matrix, row); it; ++it)
+          if (it.col() != row) { EXPECT_NEAR(it.value(), -c, 1e-15); }
+      }
+    }
+    EXPECT_EQ(bulk, 1);
+  }
+}
+
+TEST(ApplyViscosity, UniformVelocityConsistentWithTheWallsIsUnchangedWithFreeSlip) {
+  // Free-slip walls and free (air) neighbours leave a uniform field in the null space of the
+  // operator, as long as it does not contradict a Dirichlet (closed) face: the tangential
+  // component next to a wall is free, the normal one must be 0 there. Two slabs:
+  //   - on the floor, away from the side walls, moving (u, 0) along the floor;
+  //   - spanning the side walls, away from floor and ceiling, moving (0, v) along the walls.
+  // The result equals the input to the solver tolerance (1e-12 relative -> 1e-10 absolute).
+  const MacGrid grid(kUnit, 32, 32);
+  const SolidGeometry solids = build_solid_geometry(grid, {});
+  struct Case {
+    CellField phi;
+    Vec2 velocity;
+  };
+  const Case cases[] = {{block_phi(grid, 6, 25, 0, 11), Vec2(1.7, 0.0)},
+                        {block_phi(grid, 0, 31, 9, 20), Vec2(0.0, -2.3)}};
+  for (const Case& k : cases) {
+    SCOPED_TRACE(k.velocity.transpose());
+    FaceField u(grid.num_faces());
+    for (FaceId f = 0; f < grid.num_faces(); ++f)
+      u[f] = solids.face_fluid_fraction[f] > 0.0 ? k.velocity[axis_index(grid.face_axis(f))] : 0.0;
+    const FaceField before = u;
+    auto s = solver(1e-12);
+    const SolveReport report = apply_viscosity(
+        grid, solids, k.phi, 0.05, {.viscosity = 20.0, .density = 1000.0, .no_slip_walls = false},
+        *s, u);
+    EXPECT_TRUE(report.converged);
+    EXPECT_LE((u - before).lpNorm<Eigen::Infinity>(), 1e-10);
+  }
+  // The same floor slab with no-slip walls does slow down next to the floor (the check above
+  // is not vacuous): the bottom row of x-faces loses speed.
+  FaceField u(grid.num_faces());
+  for (FaceId f = 0; f < grid.num_faces(); ++f)
+    u[f] = solids.face_fluid_fraction[f] > 0.0 && grid.face_axis(f) == Axis::kX ? 1.7 : 0.0;
+  auto s = solver(1e-12);
+  apply_viscosity(grid, solids, cases[0].phi, 0.05,
+                  {.viscosity = 20.0, .density = 1000.0, .no_slip_walls = true}, *s, u);
+  EXPECT_LT(u[grid.x_face(15, 0)], 1.7 - 1e-3);
+}
+
+TEST(ApplyViscosity, SinusoidalShearDecaysByTheDiscreteBackwardEulerFactor) {
+  // Liquid fills the full height H = 1 in a band of columns away from the side walls (air on
+  // both sides: zero normal derivative, so x does not couple). u = sin(pi y / H) on the x-faces,
+  // y at the face centres (j + 1/2) h, no-slip floor and ceiling (ghost -u at half a cell). That
+  // is an exact eigenvector of the discrete operator (sin vanishes on the walls, odd about them),
+  // eigenvalue -(4 / h^2) sin^2(k h / 2), k = pi / H, so one backward-Euler step multiplies it by
+  //   1 / (1 + dt nu (4 / h^2) sin^2(k h / 2))       (to 1e-6 relative; continuous: exp(-nu k^2 dt)).
+  const Index n = 32;
+  const MacGrid grid(kUnit, n, n);
+  const SolidGeometry solids = build_solid_geometry(grid, {});
+  const CellField phi = block_phi(grid, 8, 23, 0, n - 1);
+  const double h = 1.0 / n, H = 1.0, k = M_PI / H;
+  const double mu = 50.0, rho = 1000.0, dt = 2.0, nu = mu / rho;  // nu dt = 0.1
+  FaceField u = FaceField::Zero(grid.num_faces());
+  for (Index j = 0; j < n; ++j)
+    for (Index i = 0; i <= n; ++i) u[grid.x_face(i, j)] = std::sin(k * (j + 0.5) * h);
+  const FaceField before = u;
+  auto s = solver(1e-13);
+  const SolveReport report = apply_viscosity(
+      grid, solids, phi, dt, {.viscosity = mu, .density = rho, .no_slip_walls = true}, *s, u);
+  ASSERT_TRUE(report.converged);
+  const double s2 = std::sin(k * h / 2.0);
+  const double factor = 1.0 / (1.0 + dt * nu * 4.0 / (h * h) * s2 * s2);
+  EXPECT_NEAR(factor, 1.0 / (1.0 + dt * nu * k * k), 1e-3);  // close to the continuum rate
+  for (Index j = 0; j < n; ++j)
+    for (Index i = 8; i <= 24; ++i) {  // the unknown x-faces of the band
+      const FaceId f = grid.x_face(i, j);
+      EXPECT_NEAR(u[f] / before[f], factor, 1e-6) << i << " " << j;
+    }
+  for (FaceId f = grid.num_x_faces(); f < grid.num_faces(); ++f) EXPECT_NEAR(u[f], 0.0, 1e-12);
+}
+
+TEST(ApplyViscosity, ZeroViscosityBuildsNothingAndLeavesTheFieldBitwiseUntouched) {
+  const MacGrid grid(kUnit, 16, 16);
+  const SolidGeometry solids = build_solid_geometry(grid, {});
+  const CellField phi = block_phi(grid, 0, 15, 0, 7);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> v(-1.0, 1.0);
+  FaceField u(grid.num_faces());
+  for (FaceId f = 0; f < grid.num_faces(); ++f) u[f] = v(rng);
+  const FaceField before = u;
+  auto s = solver(1e-8);
+  const SolveReport report =
+      apply_viscosity(grid, solids, phi, 0.1, {.viscosity = 0.0, .density = 1000.0}, *s, u);
+  EXPECT_EQ(report.iterations, 0);
+  EXPECT_TRUE(report.converged);
+  EXPECT_EQ(report.residual, 0.0);
+  EXPECT_EQ(std::memcmp(u.data(), before.data(), sizeof(double) * u.size()), 0);
+}
+
+}  // namespace
+}  // namespace tide

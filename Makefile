@@ -1,0 +1,37 @@
+# The README's two commands, and nothing else:
+#   make run    install missing Debian packages, build Release, run the dam break
+#   make test   the same install and build, then the default test suite
+# Extra targets: test-slow (validation tests labelled "slow"), asan (Debug + sanitizers).
+
+BUILD ?= build
+JOBS ?= $(shell nproc)
+PACKAGES = cmake g++ make pkg-config libeigen3-dev libtbb-dev libsuitesparse-dev \
+           libyaml-cpp-dev libgtest-dev libbenchmark-dev
+
+.PHONY: deps build run test test-slow asan
+
+deps:
+	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null \
+	  | grep -q 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:$$missing"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	fi
+
+build: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j$(JOBS)
+
+run: build
+	$(BUILD)/bin/tide run configs/dam_break.yaml
+
+test: build
+	ctest --test-dir $(BUILD) -LE slow --output-on-failure -j$(JOBS)
+
+test-slow: build
+	ctest --test-dir $(BUILD) -L slow --output-on-failure -j$(JOBS)
+
+asan: deps
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DTIDE_SANITIZE=ON
+	cmake --build build-asan -j$(JOBS)
+	ctest --test-dir build-asan -LE slow -E 'SeedScene|HydrostaticPool|DamBreak' --output-on-failure -j$(JOBS)
