@@ -15,6 +15,16 @@ option(TIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(TIDE_BUILD_TESTS "Build the GoogleTest suite" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Link-time optimisation in Release: the grid's small accessors (cell_faces, face_cells, ...)
+# live in .cpp files and are called from every stage; LTO inlines them across libraries.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT TIDE_IPO_SUPPORTED OUTPUT TIDE_IPO_MESSAGE LANGUAGES CXX)
+if(TIDE_IPO_SUPPORTED AND NOT TIDE_SANITIZE)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+  # GCC 12 reports a false -Wstringop-overflow inside libstdc++'s char_traits when the whole
+  # program is visible (GCC bug 105329); it names no Tide code.
+  add_link_options($<$<CONFIG:Release>:-Wno-stringop-overflow>)
+endif()
 if(TIDE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -46,7 +46,7 @@ Simulation::Simulation(const SceneConfig& config) : config_(config) {
   state_.cfl_speed = max_particle_velocity_component(state_.particles);
   // The density correction is a correction, not a constraint: a loose tolerance is enough.
   LinearSolverConfig density_solver = config_.step.pressure_solver;
-  density_solver.tolerance = std::max(density_solver.tolerance, 1e-3);
+  density_solver.tolerance = std::max(density_solver.tolerance, 1e-2);
   density_solver.on_nonconvergence = NonConvergencePolicy::kWarn;
   density_solver_ = make_linear_solver(density_solver);
 }

@@ -43,7 +43,8 @@ T parallel_reduce_ordered(std::size_t n, T identity, Fn&& value, Combine&& combi
         for (std::size_t i = b * block; i < end; ++i) acc = combine(acc, value(i));
         partial[b] = acc;
       },
-      1);
+      // Fewer than ~16k values: one thread is cheaper than spawning tasks.
+      std::max<std::size_t>(1, 16384 / block));
   T total = identity;
   for (const T& p : partial) total = combine(total, p);
   return total;

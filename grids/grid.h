@@ -116,8 +116,10 @@ class Grid {
   virtual Stencil node_stencil(const Vec2& x) const = 0;
 };
 
-// The other cell of face f, seen from cell c (kNoCell on the domain boundary).
-inline CellId across(const Grid& grid, FaceId f, CellId c) {
+// The other cell of face f, seen from cell c (kNoCell on the domain boundary). G is Grid or a
+// concrete grid type (then the call is direct).
+template <class G>
+CellId across(const G& grid, FaceId f, CellId c) {
   const auto cells = grid.face_cells(f);
   return cells[0] == c ? cells[1] : cells[0];
 }

@@ -17,28 +17,10 @@ MacGrid::MacGrid(const Box2& domain, Index nx, Index ny) : domain_(domain), nx_(
   inv_h_ = Vec2(nx / size.x(), ny / size.y());
 }
 
-CellFaceList MacGrid::cell_faces(CellId c) const {
-  const Index i = c % nx_;
-  const Index j = c / nx_;
-  CellFaceList faces;
-  faces.push_back({x_face(i, j), -1});
-  faces.push_back({x_face(i + 1, j), +1});
-  faces.push_back({y_face(i, j), -1});
-  faces.push_back({y_face(i, j + 1), +1});
-  return faces;
-}
-
 Vec2 MacGrid::face_center(FaceId f) const {
   const auto [i, j] = face_ij(f);
   if (f < num_x_faces()) return domain_.min + Vec2(i * h_.x(), (j + 0.5) * h_.y());
   return domain_.min + Vec2((i + 0.5) * h_.x(), j * h_.y());
-}
-
-std::array<CellId, 2> MacGrid::face_cells(FaceId f) const {
-  const auto [i, j] = face_ij(f);
-  if (f < num_x_faces())
-    return {i > 0 ? cell(i - 1, j) : kNoCell, i < nx_ ? cell(i, j) : kNoCell};
-  return {j > 0 ? cell(i, j - 1) : kNoCell, j < ny_ ? cell(i, j) : kNoCell};
 }
 
 std::array<NodeId, 2> MacGrid::face_nodes(FaceId f) const {

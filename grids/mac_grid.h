@@ -36,7 +36,16 @@ class MacGrid final : public Grid {
     return domain_.min + Vec2((c % nx_ + 0.5) * h_.x(), (c / nx_ + 0.5) * h_.y());
   }
   double cell_volume(CellId) const override { return h_.x() * h_.y(); }
-  CellFaceList cell_faces(CellId c) const override;
+  CellFaceList cell_faces(CellId c) const override {
+    const Index i = c % nx_;
+    const Index j = c / nx_;
+    CellFaceList faces;
+    faces.count = 4;
+    faces.items = {CellFace{x_face(i, j), -1}, CellFace{x_face(i + 1, j), +1},
+                   CellFace{y_face(i, j), -1}, CellFace{y_face(i, j + 1), +1},
+                   CellFace{}, CellFace{}, CellFace{}, CellFace{}};
+    return faces;
+  }
   CellId locate(const Vec2& x) const override {
     const double qx = clamp_coordinate((x.x() - domain_.min.x()) * inv_h_.x(), nx_ - 1);
     const double qy = clamp_coordinate((x.y() - domain_.min.y()) * inv_h_.y(), ny_ - 1);
@@ -46,7 +55,12 @@ class MacGrid final : public Grid {
   Vec2 face_center(FaceId f) const override;
   Axis face_axis(FaceId f) const override { return f < num_x_faces() ? Axis::kX : Axis::kY; }
   double face_area(FaceId f) const override { return f < num_x_faces() ? h_.y() : h_.x(); }
-  std::array<CellId, 2> face_cells(FaceId f) const override;
+  std::array<CellId, 2> face_cells(FaceId f) const override {
+    const auto [i, j] = face_ij(f);
+    if (f < num_x_faces())
+      return {i > 0 ? cell(i - 1, j) : kNoCell, i < nx_ ? cell(i, j) : kNoCell};
+    return {j > 0 ? cell(i, j - 1) : kNoCell, j < ny_ ? cell(i, j) : kNoCell};
+  }
   std::array<NodeId, 2> face_nodes(FaceId f) const override;
   FaceList face_neighbors(FaceId f) const override;
   double face_cell_distance(FaceId f) const override {

@@ -8,6 +8,13 @@
 //   e_i = A_ii - sum_{j<i} (A_ij p_j)^2 - tuning * sum_{j<i} A_ij p_j^2 (sum_{k>j, k!=i} A_jk),
 //   p_i = 1 / sqrt(e_i).
 // Safety: where e_i < safety * A_ii (a nearly singular pivot), e_i = A_ii is used instead.
+//
+// Parallel and deterministic: the unknowns are cut into `blocks` contiguous row ranges (a fixed
+// number, never the thread count) and the factor drops the couplings between ranges (block
+// Jacobi over MIC(0) blocks), so the two triangular solves run one block per thread; the matrix
+// product and the dot products run in parallel with a fixed reduction order. The result is the
+// same bit for bit at any thread count.
+//
 // Written over the assembled CSR matrix, so it serves any grid (the quadtree too).
 // Convergence test: ||b - A x||_2 <= tolerance * ||b||_2 (the recurrence residual).
 
@@ -20,6 +27,10 @@ namespace tide {
 struct Mic0Params {
   double tuning = 0.97;  // Bridson's tau: 0 gives IC(0), 1 full MIC
   double safety = 0.25;  // Bridson's sigma
+  // Independent row ranges of the preconditioner (>= 1). Measured: 2 blocks raise the
+  // iterations of the seed scenes from 34 to 59 per solve (the split cuts the slow vertical
+  // mode), which costs more than the second thread gains, so the default is 1.
+  int blocks = 1;
 };
 
 class Mic0PcgSolver final : public LinearSolver {
@@ -38,8 +49,12 @@ class Mic0PcgSolver final : public LinearSolver {
 
   LinearSolverConfig config_;
   Mic0Params params_;
+  std::vector<int> block_start_;    // size blocks + 1
   Eigen::VectorXd inv_sqrt_pivot_;  // p_i
   std::vector<int> diagonal_pos_;   // index of A_ii in each CSR row
+  std::vector<int> lower_begin_;    // first CSR entry of row i inside i's block
+  std::vector<int> upper_end_;      // one past the last CSR entry of row i inside i's block
+  std::vector<double> lower_value_;  // L_ij = A_ij p_j at the CSR positions of the lower part
 };
 
 }  // namespace tide

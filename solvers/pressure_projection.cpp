@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/parallel.h"
+#include "grids/grid_dispatch.h"
 
 namespace tide {
 namespace {
@@ -16,11 +17,9 @@ double surface_fraction(double phi_c, double phi_n, double min_fraction) {
   return std::max(phi_c / (phi_c - phi_n), min_fraction);
 }
 
-}  // namespace
-
-PressureSystem assemble_fluid_laplacian(const Grid& grid, const SolidGeometry& solids,
-                                        const CellField& liquid_phi,
-                                        double min_surface_fraction) {
+template <class G>
+PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
+                               const CellField& liquid_phi, double min_surface_fraction) {
   PressureSystem sys;
   const Index cells = grid.num_cells();
   const FaceField& w = solids.face_fluid_fraction;
@@ -73,9 +72,14 @@ PressureSystem assemble_fluid_laplacian(const Grid& grid, const SolidGeometry& s
       sys.pinned_rows.push_back(row);
     }
 
-  // Rows in increasing cell order; each row's entries sorted by column before insertion.
+  // CSR filled directly (rows in increasing cell order, each row's entries sorted by column):
+  // no triplets, no insertion.
   sys.matrix.resize(n, n);
-  sys.matrix.reserve(Eigen::VectorXi::Constant(n, CellFaceList().items.size() + 1));
+  std::vector<int> outer(n + 1, 0);
+  std::vector<int> inner;
+  std::vector<double> value;
+  inner.reserve(5 * static_cast<std::size_t>(n));
+  value.reserve(5 * static_cast<std::size_t>(n));
   for (Index row = 0; row < n; ++row) {
     const CellId c = sys.row_cell[row];
     const bool pinned = pin_of_component[component[row]] == row;
@@ -101,10 +105,27 @@ PressureSystem assemble_fluid_laplacian(const Grid& grid, const SolidGeometry& s
     entries[count++] = {row, diagonal};
     std::sort(entries.begin(), entries.begin() + count,
               [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (int e = 0; e < count; ++e) sys.matrix.insert(row, entries[e].first) = entries[e].second;
+    for (int e = 0; e < count; ++e) {
+      inner.push_back(entries[e].first);
+      value.push_back(entries[e].second);
+    }
+    outer[row + 1] = static_cast<int>(inner.size());
   }
-  sys.matrix.makeCompressed();
+  sys.matrix.resizeNonZeros(static_cast<Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), sys.matrix.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), sys.matrix.innerIndexPtr());
+  std::copy(value.begin(), value.end(), sys.matrix.valuePtr());
   return sys;
+}
+
+}  // namespace
+
+PressureSystem assemble_fluid_laplacian(const Grid& grid, const SolidGeometry& solids,
+                                        const CellField& liquid_phi,
+                                        double min_surface_fraction) {
+  return with_concrete_grid(grid, [&](const auto& g) {
+    return fluid_laplacian(g, solids, liquid_phi, min_surface_fraction);
+  });
 }
 
 void make_rhs_consistent(PressureSystem& sys) {
@@ -137,24 +158,27 @@ PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& s
   // rhs = -(rho/dt) * fractional-weighted flux out of each cell.
   const FaceField& w = solids.face_fluid_fraction;
   const double rho_over_dt = params.density / dt;
-  parallel_for(sys.row_cell.size(), [&](std::size_t row) {
-    double flux = 0.0;
-    for (const CellFace& cf : grid.cell_faces(sys.row_cell[row]))
-      flux += cf.sign * w[cf.face] * grid.face_area(cf.face) * u[cf.face];
-    sys.rhs[static_cast<Index>(row)] = -rho_over_dt * flux;
-  }, 256);
+  with_concrete_grid(grid, [&](const auto& g) {
+    parallel_for(sys.row_cell.size(), [&](std::size_t row) {
+      double flux = 0.0;
+      for (const CellFace& cf : g.cell_faces(sys.row_cell[row]))
+        flux += cf.sign * w[cf.face] * g.face_area(cf.face) * u[cf.face];
+      sys.rhs[static_cast<Index>(row)] = -rho_over_dt * flux;
+    }, 1024);
+  });
   make_rhs_consistent(sys);
   return sys;
 }
 
-void subtract_cell_gradient(const Grid& grid, const SolidGeometry& solids,
+void subtract_cell_gradient(const Grid& any_grid, const SolidGeometry& solids,
                             const CellField& liquid_phi, const PressureSystem& sys,
                             double min_surface_fraction, const Eigen::VectorXd& q, double scale,
                             FaceField& field, std::vector<std::uint8_t>& face_valid) {
+  with_concrete_grid(any_grid, [&](const auto& grid) {
   // Work over the fluid rows only; each face is written by one row: its minus-side cell if
   // that is a row, else its plus-side cell.
   const FaceField& w = solids.face_fluid_fraction;
-  face_valid.assign(grid.num_faces(), 0);
+  face_valid.assign(any_grid.num_faces(), 0);
   auto row_of = [&](CellId c) { return c == kNoCell ? -1 : sys.cell_row[c]; };
   parallel_for(sys.row_cell.size(), [&](std::size_t row) {
     const CellId c = sys.row_cell[row];
@@ -175,7 +199,8 @@ void subtract_cell_gradient(const Grid& grid, const SolidGeometry& solids,
       field[f] -= scale * (q_plus - q_minus) / (theta * grid.face_cell_distance(f));
       face_valid[f] = 1;
     }
-  }, 256);
+  }, 1024);
+  });
 }
 
 double max_fluid_divergence(const Grid& grid, const SolidGeometry& solids,
@@ -218,12 +243,14 @@ ProjectionStats project_pressure(const Grid& grid, const SolidGeometry& solids,
   subtract_cell_gradient(grid, solids, liquid_phi, sys, params.min_surface_fraction, p,
                          dt / params.density, u, face_valid);
   const FaceField& w = solids.face_fluid_fraction;
-  stats.divergence_max = parallel_max(static_cast<std::size_t>(n), 0.0, [&](std::size_t row) {
-    const CellId c = sys.row_cell[row];
-    double flux = 0.0;
-    for (const CellFace& cf : grid.cell_faces(c))
-      flux += cf.sign * w[cf.face] * grid.face_area(cf.face) * u[cf.face];
-    return std::abs(flux) / grid.cell_volume(c);
+  stats.divergence_max = with_concrete_grid(grid, [&](const auto& g) {
+    return parallel_max(static_cast<std::size_t>(n), 0.0, [&](std::size_t row) {
+      const CellId c = sys.row_cell[row];
+      double flux = 0.0;
+      for (const CellFace& cf : g.cell_faces(c))
+        flux += cf.sign * w[cf.face] * g.face_area(cf.face) * u[cf.face];
+      return std::abs(flux) / g.cell_volume(c);
+    });
   });
   return stats;
 }

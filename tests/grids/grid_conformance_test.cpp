@@ -65,11 +65,16 @@ TEST_P(GridConformance, FaceCellsAndCellFacesAgree) {
     EXPECT_FALSE(cells[0] == kNoCell && cells[1] == kNoCell);
     const Vec2 x = grid_->face_center(f);
     const int a = axis_index(grid_->face_axis(f));
-    if (cells[0] != kNoCell) EXPECT_LT(grid_->cell_center(cells[0])[a], x[a]);
-    if (cells[1] != kNoCell) EXPECT_GT(grid_->cell_center(cells[1])[a], x[a]);
-    if (cells[0] != kNoCell && cells[1] != kNoCell)
+    if (cells[0] != kNoCell) {
+      EXPECT_LT(grid_->cell_center(cells[0])[a], x[a]);
+    }
+    if (cells[1] != kNoCell) {
+      EXPECT_GT(grid_->cell_center(cells[1])[a], x[a]);
+    }
+    if (cells[0] != kNoCell && cells[1] != kNoCell) {
       EXPECT_NEAR((grid_->cell_center(cells[1]) - grid_->cell_center(cells[0])).norm(),
                   grid_->face_cell_distance(f), 1e-12);
+    }
   }
 }
 
