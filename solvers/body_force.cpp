@@ -11,7 +11,7 @@ void add_body_force(const Grid& grid, const Vec2& gravity, double dt, const Face
     parallel_for(static_cast<std::size_t>(g.num_faces()), [&](std::size_t f) {
       if (face_weight[f] > 0.0)
         u[f] += dt * gravity[axis_index(g.face_axis(static_cast<FaceId>(f)))];
-    });
+    }, 32768);
   });
 }
 

@@ -114,7 +114,7 @@ void multiply(const SparseMatrix& a, const Eigen::VectorXd& x, Eigen::VectorXd& 
     double s = 0.0;
     for (int k = outer[i]; k < outer[i + 1]; ++k) s += value[k] * x[inner[k]];
     y[i] = s;
-  }, kParallelGrain / 4);
+  }, kParallelGrain);
 }
 
 // Fixed-order sums (parallel_sum's blocks), so results do not depend on the thread count.

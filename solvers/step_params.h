@@ -58,7 +58,8 @@ struct StepParams {
   // Fraction of the particle density error removed once per frame by the density correction
   // (solvers/density_correction.h); 0 turns it off.
   double density_correction = 1.0;
-  LinearSolverConfig pressure_solver;
+  // MIC(0)-PCG is the fastest measured on the seed's scenes (README, "Measured").
+  LinearSolverConfig pressure_solver{.name = "mic0"};
   LinearSolverConfig viscosity_solver;
 };
 

@@ -57,9 +57,10 @@ void particles_to_faces(const Grid& grid, const Particles& particles, const Part
       splat_particle(grid, particles.position[p], particles.velocity[p], face_velocity,
                      face_weight);
   }
+  // A cheap body: large chunks, or the task overhead outweighs the work.
   parallel_for(static_cast<std::size_t>(faces), [&](std::size_t f) {
     if (face_weight[f] > 0.0) face_velocity[f] /= face_weight[f];
-  });
+  }, 32768);
 }
 
 }  // namespace tide

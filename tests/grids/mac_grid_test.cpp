@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "grids/cell_scalar_field.h"
 #include "grids/solid_geometry.h"
 
 namespace tide {
@@ -84,6 +85,26 @@ TEST(SolidGeometry, CircleFractionsIntegrateToTheCircleArea) {
     EXPECT_FALSE(s.cut_solid_cells.empty());
     EXPECT_FALSE(s.collider_interior_faces.empty());
   }
+}
+
+}  // namespace
+}  // namespace tide
+
+namespace tide {
+namespace {
+
+TEST(CellScalarField, SamplesAndDifferentiatesALinearFieldExactlyInside) {
+  const MacGrid g(Box2{Vec2(0, 0), Vec2(2, 1)}, 20, 10);
+  auto f = [](const Vec2& x) { return 0.5 - 1.5 * x.x() + 2.25 * x.y(); };
+  CellField values(g.num_cells());
+  for (CellId c = 0; c < g.num_cells(); ++c) values[c] = f(g.cell_center(c));
+  const CellScalarField field(g, values);
+  for (const Vec2& x : {Vec2(0.31, 0.42), Vec2(1.5, 0.77), Vec2(0.2, 0.2), Vec2(1.73, 0.5)}) {
+    EXPECT_NEAR(field.sample(x), f(x), 1e-12);
+    EXPECT_NEAR(field.gradient(x).x(), -1.5, 1e-10);
+    EXPECT_NEAR(field.gradient(x).y(), 2.25, 1e-10);
+  }
+  EXPECT_EQ(field[g.cell(3, 4)], values[g.cell(3, 4)]);
 }
 
 }  // namespace
