@@ -8,6 +8,8 @@
 // Runs are small (40 x 40 cells, a few frames): the whole file takes a few seconds.
 
 #include <gtest/gtest.h>
+
+#include "apps/text_util.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -49,30 +51,9 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-std::string read_all(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = text.find(sep, start);
-    parts.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return parts;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines = split(text, '\n');
-  if (!lines.empty() && lines.back().empty()) lines.pop_back();
-  return lines;
-}
+using tide::testing::lines_of;
+using tide::testing::read_all;
+using tide::testing::split;
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

@@ -5,6 +5,8 @@
 #include "apps/output_files.h"
 
 #include <gtest/gtest.h>
+
+#include "apps/text_util.h"
 #include <unistd.h>
 
 #include <cmath>
@@ -24,31 +26,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_all(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = text.find(sep, start);
-    parts.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return parts;
-}
-
-// Lines of `text` without their '\n'; a final '\n' does not start an empty line.
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines = split(text, '\n');
-  if (!lines.empty() && lines.back().empty()) lines.pop_back();
-  return lines;
-}
+using tide::testing::lines_of;
+using tide::testing::read_all;
+using tide::testing::split;
 
 // Particles with values that a float cast changes (so "equal to the float cast" is meaningful),
 // negative values, zero, and magnitudes from tiny to large.
