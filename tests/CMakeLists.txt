@@ -42,4 +42,5 @@ tide_test_executable(tide_apps_tests
 tide_test_executable(tide_scene_tests
   scenes/hydrostatic_test.cpp
   scenes/seed_scenes_test.cpp
+  scenes/determinism_test.cpp
 )
