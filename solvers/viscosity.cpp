@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "grids/grid_dispatch.h"
 #include "grids/mac_grid.h"
 
 namespace tide {
@@ -28,9 +29,11 @@ SmallList<double, 4> missing_wall_spacings(const Grid& grid, FaceId f) {
 
 }  // namespace
 
-ViscositySystem assemble_viscosity_system(const Grid& grid, const SolidGeometry& solids,
-                                          const CellField& phi, const FaceField& u, double dt,
-                                          const ViscosityParams& params) {
+namespace {
+
+template <class G>
+ViscositySystem viscosity_system(const G& grid, const SolidGeometry& solids, const CellField& phi,
+                                 const FaceField& u, double dt, const ViscosityParams& params) {
   ViscositySystem sys;
   const FaceField& w = solids.face_fluid_fraction;
   const Index faces = grid.num_faces();
@@ -50,8 +53,13 @@ ViscositySystem assemble_viscosity_system(const Grid& grid, const SolidGeometry&
   const Index n = static_cast<Index>(sys.row_face.size());
   const double nu_dt = params.viscosity / params.density * dt;
   sys.rhs.resize(n);
+  // CSR filled directly, rows in increasing face id, columns sorted within a row.
   sys.matrix.resize(n, n);
-  sys.matrix.reserve(Eigen::VectorXi::Constant(n, FaceList().items.size() + 1));
+  std::vector<int> outer(n + 1, 0);
+  std::vector<int> inner;
+  std::vector<double> value;
+  inner.reserve(5 * static_cast<std::size_t>(n));
+  value.reserve(5 * static_cast<std::size_t>(n));
   for (Index row = 0; row < n; ++row) {
     const FaceId f = sys.row_face[row];
     const Vec2 xf = grid.face_center(f);
@@ -73,11 +81,28 @@ ViscositySystem assemble_viscosity_system(const Grid& grid, const SolidGeometry&
     entries[count++] = {row, diagonal};
     std::sort(entries.begin(), entries.begin() + count,
               [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (int e = 0; e < count; ++e) sys.matrix.insert(row, entries[e].first) = entries[e].second;
+    for (int e = 0; e < count; ++e) {
+      inner.push_back(entries[e].first);
+      value.push_back(entries[e].second);
+    }
+    outer[row + 1] = static_cast<int>(inner.size());
     sys.rhs[row] = rhs;
   }
-  sys.matrix.makeCompressed();
+  sys.matrix.resizeNonZeros(static_cast<Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), sys.matrix.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), sys.matrix.innerIndexPtr());
+  std::copy(value.begin(), value.end(), sys.matrix.valuePtr());
   return sys;
+}
+
+}  // namespace
+
+ViscositySystem assemble_viscosity_system(const Grid& grid, const SolidGeometry& solids,
+                                          const CellField& phi, const FaceField& u, double dt,
+                                          const ViscosityParams& params) {
+  return with_concrete_grid(grid, [&](const auto& g) {
+    return viscosity_system(g, solids, phi, u, dt, params);
+  });
 }
 
 SolveReport apply_viscosity(const Grid& grid, const SolidGeometry& solids, const CellField& phi,
