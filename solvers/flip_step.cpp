@@ -28,11 +28,17 @@ StepStats flip_step(const Grid& grid, const SolidGeometry& solids, const StepPar
   // particles -> bins, face_velocity, face_weight, face_velocity_saved, liquid_phi
   bin_particles(grid, s.particles, s.bins);
   particles_to_faces(grid, s.particles, s.bins, s.face_velocity, s.face_weight);
+  // Faces no particle reached get the velocity of their neighbours (Batty's flip2d does the
+  // same): the level set marks cells liquid up to r beyond the particles, and a 0 left on their
+  // faces would read as a velocity jump to the projection and brake a moving blob.
+  s.face_valid.resize(grid.num_faces());
+  for (Index f = 0; f < grid.num_faces(); ++f) s.face_valid[f] = s.face_weight[f] > 0.0;
+  extrapolate_velocity(grid, extrapolation_layers, s.face_valid, s.face_velocity);
   if (flip_ratio > 0.0) s.face_velocity_saved = s.face_velocity;
   liquid_level_set(grid, s.particles, s.bins, solids, p.surface, s.liquid_phi);
   lap(Stage::kTransferToGrid);
 
-  // face_velocity += dt g
+  // face_velocity += dt g on the faces particles reached
   add_body_force(grid, p.gravity, dt, s.face_weight, s.face_velocity);
   lap(Stage::kForces);
 

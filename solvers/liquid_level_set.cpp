@@ -14,28 +14,51 @@ constexpr double kExactRangeCells = 2.5;  // phi is exact up to this distance (i
 constexpr double kKernelRadiusCells = 2.0;  // R of the averaged reconstruction
 
 // phi at x from the particles that for_each_candidate visits (a superset of those within
-// 2.5 h of x). far: the value where no particle is in range.
+// 2.5 h of x). far: the value where no particle is in range. The averaged kernel also counts
+// the mirror images of the particles across the domain walls: a wall is not air, and without
+// them the kernel, cut off by the wall, would pull xbar away from it and lower the surface
+// next to every wall (a resting pool would then slosh).
 template <class ForEachCandidate>
 double surface_distance(const Vec2& x, const Particles& particles, const LiquidSurfaceParams& sp,
-                        double h, ForEachCandidate&& for_each_candidate) {
+                        const Box2& walls, double h, ForEachCandidate&& for_each_candidate) {
   const double r = sp.radius_cells() * h;
   const double far = kExactRangeCells * h;
   if (sp.method == SurfaceMethod::kNearest) {
+    // Mirror images never come closer than the particle itself (both sit inside the walls).
     double best2 = far * far;
     for_each_candidate([&](Index p) {
       best2 = std::min(best2, (particles.position[p] - x).squaredNorm());
     });
     return std::sqrt(best2) - r;
   }
-  const double inv_r2 = 1.0 / (kKernelRadiusCells * kKernelRadiusCells * h * h);
+  const double radius = kKernelRadiusCells * h;
+  const double inv_r2 = 1.0 / (radius * radius);
   Vec2 weighted = Vec2::Zero();
   double total = 0.0;
-  for_each_candidate([&](Index p) {
-    const double s2 = (particles.position[p] - x).squaredNorm() * inv_r2;
+  auto add = [&](const Vec2& y) {
+    const double s2 = (y - x).squaredNorm() * inv_r2;
     if (s2 >= 1.0) return;
     const double k = (1.0 - s2) * (1.0 - s2) * (1.0 - s2);
-    weighted += k * particles.position[p];
+    weighted += k * y;
     total += k;
+  };
+  // Which walls are within the kernel radius of x (images across the others cannot reach x).
+  const bool near_x[2] = {x.x() - walls.min.x() < radius, walls.max.x() - x.x() < radius};
+  const bool near_y[2] = {x.y() - walls.min.y() < radius, walls.max.y() - x.y() < radius};
+  const bool any_wall = near_x[0] || near_x[1] || near_y[0] || near_y[1];
+  for_each_candidate([&](Index p) {
+    const Vec2& y = particles.position[p];
+    add(y);
+    if (!any_wall) return;
+    double mx[3] = {y.x(), 0.0, 0.0}, my[3] = {y.y(), 0.0, 0.0};
+    int nxs = 1, nys = 1;
+    if (near_x[0]) mx[nxs++] = 2.0 * walls.min.x() - y.x();
+    if (near_x[1]) mx[nxs++] = 2.0 * walls.max.x() - y.x();
+    if (near_y[0]) my[nys++] = 2.0 * walls.min.y() - y.y();
+    if (near_y[1]) my[nys++] = 2.0 * walls.max.y() - y.y();
+    for (int a = 0; a < nxs; ++a)
+      for (int b = 0; b < nys; ++b)
+        if (a > 0 || b > 0) add(Vec2(mx[a], my[b]));
   });
   return total > 0.0 ? (x - weighted / total).norm() - r : far - r;
 }
@@ -77,7 +100,7 @@ void level_set_mac(const MacGrid& grid, const Particles& particles, const Partic
       return;
     }
     // The 5 x 5 block of cells around c holds every particle within 2.5 h of its centre.
-    phi[c] = surface_distance(xc, particles, sp, h, [&](auto&& visit) {
+    phi[c] = surface_distance(xc, particles, sp, grid.domain(), h, [&](auto&& visit) {
       for (Index jj = std::max<Index>(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
         for (Index ii = std::max<Index>(0, i - 2); ii <= std::min(nx - 1, i + 2); ++ii)
           for (Index p : bins.particles_in(grid.cell(ii, jj))) visit(p);
@@ -133,7 +156,7 @@ void liquid_level_set_hashed(const Grid& grid, const Particles& particles,
   }
   for (CellId c : band) {
     const Vec2 xc = grid.cell_center(c);
-    phi[c] = surface_distance(xc, particles, sp, h, [&](auto&& visit) {
+    phi[c] = surface_distance(xc, particles, sp, grid.domain(), h, [&](auto&& visit) {
       hash.for_each_within(xc, far, visit);
     });
   }

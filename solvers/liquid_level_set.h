@@ -9,7 +9,8 @@
 //   phi_c = |x_c - xbar_c| - r, xbar_c = sum_p k_p x_p / sum_p k_p,
 //   k_p = max(0, 1 - |x_c - x_p|^2 / R^2)^3, R = 2 h, r = radius * h (default 1.2 h).
 //   Averaging over ~50 particles makes a flat layer of jittered particles a flat surface: the
-//   resting pool's spurious currents drop from ~0.04 to ~0.01 m/s (README, "Measured").
+//   resting pool's spurious currents drop from ~0.07 to ~0.01 m/s (README, "Measured"). The
+//   mirror images of the particles across the domain walls count too (walls are not air).
 //
 // Work is proportional to the particles: only cells within 2 cells of a particle are visited,
 // and phi is exact there (clamped to 2.5 h - r, positive, beyond). Deep inside the liquid (a

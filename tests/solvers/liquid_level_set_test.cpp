@@ -58,19 +58,26 @@ std::vector<double> brute_force_distance(const Grid& grid, const Particles& p) {
 // Zhu & Bridson's phi for every cell, by brute force over all particles:
 // |x_c - xbar| - r, xbar the k = (1 - d^2/R^2)^3 weighted mean of particles within R = 2 h,
 // and 2.5 h - r where no particle is within R.
+// The kernel mean over every particle and its mirror images across the four walls and the
+// four corners of the domain (the header: walls are not air).
 std::vector<double> brute_force_averaged(const Grid& grid, const Particles& p, double radius) {
   const double h = grid.min_cell_size(), R = 2.0 * h;
+  const Box2 b = grid.domain();
   std::vector<double> phi(grid.num_cells());
   for (CellId c = 0; c < grid.num_cells(); ++c) {
     const Vec2 xc = grid.cell_center(c);
     Vec2 sum = Vec2::Zero();
     double total = 0.0;
-    for (const Vec2& x : p.position) {
-      const double s2 = (x - xc).squaredNorm() / (R * R);
-      if (s2 >= 1.0) continue;
-      const double k = std::pow(1.0 - s2, 3);
-      sum += k * x;
-      total += k;
+    for (const Vec2& particle : p.position) {
+      for (double ix : {particle.x(), 2 * b.min.x() - particle.x(), 2 * b.max.x() - particle.x()})
+        for (double iy : {particle.y(), 2 * b.min.y() - particle.y(), 2 * b.max.y() - particle.y()}) {
+          const Vec2 x(ix, iy);
+          const double s2 = (x - xc).squaredNorm() / (R * R);
+          if (s2 >= 1.0) continue;
+          const double k = std::pow(1.0 - s2, 3);
+          sum += k * x;
+          total += k;
+        }
     }
     phi[c] = total > 0.0 ? (xc - sum / total).norm() - radius * h : 2.5 * h - radius * h;
   }

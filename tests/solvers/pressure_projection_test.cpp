@@ -372,9 +372,9 @@ TEST(ProjectPressure, HydrostaticPoolFromParticlesIsAtRestWithHydrostaticPressur
     FaceField u, weight;
     particles_to_faces(grid, p, bins, u, weight);
     ASSERT_EQ(u.cwiseAbs().maxCoeff(), 0.0);
-    add_body_force(grid, Vec2(0.0, -g), kDt, weight, u);
     CellField phi;
     liquid_level_set(grid, p, bins, solids, LiquidSurfaceParams{.method = method}, phi);
+    add_body_force(grid, Vec2(0.0, -g), kDt, weight, u);
     CellField pressure = CellField::Zero(grid.num_cells());
     std::vector<std::uint8_t> valid;
     auto s = solver("mic0", 1e-10);
