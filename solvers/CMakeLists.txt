@@ -2,7 +2,6 @@ add_library(tide_solvers
   linear_solver_registry.cpp
   eigen_cg_solver.cpp
   mic0_pcg_solver.cpp
-  solid_fractions.cpp
   liquid_level_set.cpp
   body_force.cpp
   viscosity.cpp
