@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/parallel.h"
+#include "solvers/csr_builder.h"
 #include "grids/grid_dispatch.h"
 
 namespace tide {
@@ -72,18 +73,12 @@ PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
       sys.pinned_rows.push_back(row);
     }
 
-  // CSR filled directly (rows in increasing cell order, each row's entries sorted by column):
-  // no triplets, no insertion.
-  sys.matrix.resize(n, n);
-  std::vector<int> outer(n + 1, 0);
-  std::vector<int> inner;
-  std::vector<double> value;
-  inner.reserve(5 * static_cast<std::size_t>(n));
-  value.reserve(5 * static_cast<std::size_t>(n));
+  // Rows in increasing cell order.
+  CsrBuilder csr(n);
   for (Index row = 0; row < n; ++row) {
     const CellId c = sys.row_cell[row];
     const bool pinned = pin_of_component[component[row]] == row;
-    std::array<std::pair<Index, double>, 9> entries;  // up to 8 faces + the diagonal
+    std::array<std::pair<Index, double>, CsrBuilder::kMaxRowEntries> entries;
     int count = 0;
     double diagonal = 0.0;
     for (const CellFace& cf : grid.cell_faces(c)) {
@@ -103,18 +98,9 @@ PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
     }
     if (pinned) diagonal = 1.0;
     entries[count++] = {row, diagonal};
-    std::sort(entries.begin(), entries.begin() + count,
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (int e = 0; e < count; ++e) {
-      inner.push_back(entries[e].first);
-      value.push_back(entries[e].second);
-    }
-    outer[row + 1] = static_cast<int>(inner.size());
+    csr.add_row(entries, count);
   }
-  sys.matrix.resizeNonZeros(static_cast<Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), sys.matrix.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), sys.matrix.innerIndexPtr());
-  std::copy(value.begin(), value.end(), sys.matrix.valuePtr());
+  sys.matrix = csr.finish();
   return sys;
 }
 

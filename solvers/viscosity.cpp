@@ -4,6 +4,7 @@
 #include <array>
 
 #include "grids/grid_dispatch.h"
+#include "solvers/csr_builder.h"
 #include "grids/mac_grid.h"
 
 namespace tide {
@@ -53,17 +54,12 @@ ViscositySystem viscosity_system(const G& grid, const SolidGeometry& solids, con
   const Index n = static_cast<Index>(sys.row_face.size());
   const double nu_dt = params.viscosity / params.density * dt;
   sys.rhs.resize(n);
-  // CSR filled directly, rows in increasing face id, columns sorted within a row.
-  sys.matrix.resize(n, n);
-  std::vector<int> outer(n + 1, 0);
-  std::vector<int> inner;
-  std::vector<double> value;
-  inner.reserve(5 * static_cast<std::size_t>(n));
-  value.reserve(5 * static_cast<std::size_t>(n));
+  // Rows in increasing face id.
+  CsrBuilder csr(n);
   for (Index row = 0; row < n; ++row) {
     const FaceId f = sys.row_face[row];
     const Vec2 xf = grid.face_center(f);
-    std::array<std::pair<Index, double>, 9> entries;
+    std::array<std::pair<Index, double>, CsrBuilder::kMaxRowEntries> entries;
     int count = 0;
     double diagonal = 1.0;
     double rhs = u[f];
@@ -79,19 +75,10 @@ ViscositySystem viscosity_system(const G& grid, const SolidGeometry& solids, con
     if (params.no_slip_walls)
       for (double spacing : missing_wall_spacings(grid, f)) diagonal += 2.0 * nu_dt / (spacing * spacing);
     entries[count++] = {row, diagonal};
-    std::sort(entries.begin(), entries.begin() + count,
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (int e = 0; e < count; ++e) {
-      inner.push_back(entries[e].first);
-      value.push_back(entries[e].second);
-    }
-    outer[row + 1] = static_cast<int>(inner.size());
+    csr.add_row(entries, count);
     sys.rhs[row] = rhs;
   }
-  sys.matrix.resizeNonZeros(static_cast<Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), sys.matrix.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), sys.matrix.innerIndexPtr());
-  std::copy(value.begin(), value.end(), sys.matrix.valuePtr());
+  sys.matrix = csr.finish();
   return sys;
 }
 
