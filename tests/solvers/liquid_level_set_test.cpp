@@ -84,6 +84,14 @@ std::vector<double> brute_force_averaged(const Grid& grid, const Particles& p, d
   return phi;
 }
 
+// Distance from cell c's centre to the nearest particle inside c.
+double own_nearest_distance(const MacGrid& grid, const Particles& p, const ParticleBins& bins,
+                            CellId c) {
+  double own = 1e30;
+  for (Index k : bins.particles_in(c)) own = std::min(own, (p.position[k] - grid.cell_center(c)).norm());
+  return own;
+}
+
 // The header's "deep" cells: the cell and its 8 neighbours hold particles (outside the domain
 // counts as occupied).
 std::vector<bool> deep_cells(const MacGrid& grid, const ParticleBins& bins) {
@@ -147,8 +155,7 @@ TEST(LiquidLevelSet, NearestSignIsNegativeExactlyWhereAParticleIsWithinTheRadius
     EXPECT_EQ(phi[c] < 0.0, d[c] < r) << c;
     liquid += phi[c] < 0.0;
     if (deep[c]) {
-      double own = 1e30;
-      for (Index k : bins.particles_in(c)) own = std::min(own, (p.position[k] - grid.cell_center(c)).norm());
+      const double own = own_nearest_distance(grid, p, bins, c);
       EXPECT_NEAR(phi[c], own - r, 1e-12) << c;
       EXPECT_GE(phi[c], d[c] - r - 1e-15) << c;
     }
@@ -173,8 +180,7 @@ TEST(LiquidLevelSet, AveragedMatchesTheBruteForceKernelMeanOutsideTheDeepInterio
   int near = 0, liquid = 0;
   for (CellId c = 0; c < grid.num_cells(); ++c) {
     if (deep[c]) {
-      double own = 1e30;
-      for (Index k : bins.particles_in(c)) own = std::min(own, (p.position[k] - grid.cell_center(c)).norm());
+      const double own = own_nearest_distance(grid, p, bins, c);
       EXPECT_LT(phi[c], 0.0) << c;
       EXPECT_NEAR(phi[c], own - r, 1e-12) << c;
       continue;

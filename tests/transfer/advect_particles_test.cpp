@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "transfer/sample_on_faces.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -20,13 +22,7 @@ namespace {
 
 const Box2 kUnit{Vec2(0.0, 0.0), Vec2(1.0, 1.0)};
 
-template <class Field>
-FaceField sample_on_faces(const Grid& grid, Field&& field) {
-  FaceField u(grid.num_faces());
-  for (FaceId f = 0; f < grid.num_faces(); ++f)
-    u[f] = field(grid.face_center(f))[axis_index(grid.face_axis(f))];
-  return u;
-}
+using tide::testing::sample_on_faces;
 
 // ---------------------------------------------------------------------------------------------
 // advect_particles

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "transfer/sample_on_faces.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -38,13 +40,7 @@ Vec2 linear_velocity(const Vec2& x) {
   return Vec2(0.3 + 2.0 * x.x() - 1.5 * x.y(), -0.2 + 0.5 * x.x() + 3.0 * x.y());
 }
 
-template <class Field>
-FaceField sample_on_faces(const Grid& grid, Field&& field) {
-  FaceField u(grid.num_faces());
-  for (FaceId f = 0; f < grid.num_faces(); ++f)
-    u[f] = field(grid.face_center(f))[axis_index(grid.face_axis(f))];
-  return u;
-}
+using tide::testing::sample_on_faces;
 
 void randomize_velocities(Particles& p, std::uint32_t seed) {
   std::mt19937 rng(seed);
