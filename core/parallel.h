@@ -28,21 +28,18 @@ void parallel_for(std::size_t n, Fn&& fn, std::size_t grain = 1024) {
                     });
 }
 
-// Deterministic reduction: block partial results are combined in block order, independent of
+// Deterministic reduction over fixed blocks of `block` indices: block_value(begin, end) gives
+// each block's partial result and the partials are combined in block order, independent of
 // which thread computed them.
-template <class T, class Fn, class Combine>
-T parallel_reduce_ordered(std::size_t n, T identity, Fn&& value, Combine&& combine,
-                          std::size_t block = 4096) {
+template <class T, class BlockFn, class Combine>
+T reduce_blocks_ordered(std::size_t n, T identity, BlockFn&& block_value, Combine&& combine,
+                        std::size_t block = 4096) {
   const std::size_t blocks = (n + block - 1) / block;
+  if (blocks <= 1) return n == 0 ? identity : combine(identity, block_value(std::size_t{0}, n));
   std::vector<T> partial(blocks, identity);
   parallel_for(
       blocks,
-      [&](std::size_t b) {
-        T acc = identity;
-        const std::size_t end = std::min(n, (b + 1) * block);
-        for (std::size_t i = b * block; i < end; ++i) acc = combine(acc, value(i));
-        partial[b] = acc;
-      },
+      [&](std::size_t b) { partial[b] = block_value(b * block, std::min(n, (b + 1) * block)); },
       // Fewer than ~16k values: one thread is cheaper than spawning tasks.
       std::max<std::size_t>(1, 16384 / block));
   T total = identity;
@@ -50,9 +47,38 @@ T parallel_reduce_ordered(std::size_t n, T identity, Fn&& value, Combine&& combi
   return total;
 }
 
+template <class T, class Fn, class Combine>
+T parallel_reduce_ordered(std::size_t n, T identity, Fn&& value, Combine&& combine,
+                          std::size_t block = 4096) {
+  return reduce_blocks_ordered(
+      n, identity,
+      [&](std::size_t begin, std::size_t end) {
+        T acc = identity;
+        for (std::size_t i = begin; i < end; ++i) acc = combine(acc, value(i));
+        return acc;
+      },
+      combine, block);
+}
+
+// Sum of value(i) over [0, n). Within a block, four interleaved partial sums (combined in a
+// fixed order) keep the additions off one latency chain; the order never depends on threads.
 template <class Fn>
 double parallel_sum(std::size_t n, Fn&& value) {
-  return parallel_reduce_ordered(n, 0.0, value, [](double a, double b) { return a + b; });
+  return reduce_blocks_ordered(
+      n, 0.0,
+      [&](std::size_t begin, std::size_t end) {
+        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+        std::size_t i = begin;
+        for (; i + 4 <= end; i += 4) {
+          s0 += value(i);
+          s1 += value(i + 1);
+          s2 += value(i + 2);
+          s3 += value(i + 3);
+        }
+        for (; i < end; ++i) s0 += value(i);
+        return (s0 + s1) + (s2 + s3);
+      },
+      [](double a, double b) { return a + b; });
 }
 
 template <class Fn>

@@ -52,9 +52,12 @@ class Mic0PcgSolver final : public LinearSolver {
   std::vector<int> block_start_;    // size blocks + 1
   Eigen::VectorXd inv_sqrt_pivot_;  // p_i
   std::vector<int> diagonal_pos_;   // index of A_ii in each CSR row
-  std::vector<int> lower_begin_;    // first CSR entry of row i inside i's block
-  std::vector<int> upper_end_;      // one past the last CSR entry of row i inside i's block
-  std::vector<double> lower_value_;  // L_ij = A_ij p_j at the CSR positions of the lower part
+  // CSR ranges of row i inside i's block: [lower_begin, lower_end) the lower couplings other
+  // than to row i-1, [upper_begin, upper_end) the upper ones other than to row i+1.
+  std::vector<int> lower_begin_, lower_end_, upper_begin_, upper_end_;
+  std::vector<double> scaled_value_;  // A_ij p_j p_i (j < i), A_ij p_i^2 (j > i), by CSR position
+  std::vector<double> left_coefficient_;   // A_i,i-1 p_i-1 p_i, or 0
+  std::vector<double> right_coefficient_;  // A_i,i+1 p_i^2, or 0
 };
 
 }  // namespace tide
