@@ -46,7 +46,8 @@ struct SmallList {
 
 struct CellFace {
   FaceId face;
-  int sign;  // +1: the face normal points out of the cell; -1: into it
+  int sign;         // +1: the face normal points out of the cell; -1: into it
+  CellId neighbor;  // the cell on the other side of the face, kNoCell on the domain boundary
 };
 
 // Up to 8 faces per cell: 4 on a regular grid, up to 2 per side on a graded quadtree.

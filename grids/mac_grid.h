@@ -41,8 +41,10 @@ class MacGrid final : public Grid {
     const Index j = c / nx_;
     CellFaceList faces;
     faces.count = 4;
-    faces.items = {CellFace{x_face(i, j), -1}, CellFace{x_face(i + 1, j), +1},
-                   CellFace{y_face(i, j), -1}, CellFace{y_face(i, j + 1), +1},
+    faces.items = {CellFace{x_face(i, j), -1, i > 0 ? c - 1 : kNoCell},
+                   CellFace{x_face(i + 1, j), +1, i + 1 < nx_ ? c + 1 : kNoCell},
+                   CellFace{y_face(i, j), -1, j > 0 ? c - nx_ : kNoCell},
+                   CellFace{y_face(i, j + 1), +1, j + 1 < ny_ ? c + nx_ : kNoCell},
                    CellFace{}, CellFace{}, CellFace{}, CellFace{}};
     return faces;
   }
@@ -107,8 +109,10 @@ class MacGrid final : public Grid {
   // Bilinear weights on a lattice of samples at (i + offset) * h, i < sx, j < sy, flat id
   // base + i + sx * j. Outside the sample hull the nearest sample row/column is used (constant
   // extrapolation), so every stencil stays inside the field.
-  Stencil bilinear(const Vec2& x, double offset_x, double offset_y, Index sx, Index sy,
-                   Index base) const {
+  // Always inlined: at the call sites of the transfers the four-entry shape is then known to
+  // the compiler, and the stencil lives in registers.
+  [[gnu::always_inline]] Stencil bilinear(const Vec2& x, double offset_x, double offset_y,
+                                          Index sx, Index sy, Index base) const {
     const double qx = clamp_coordinate((x.x() - domain_.min.x()) * inv_h_.x() - offset_x, sx - 1);
     const double qy = clamp_coordinate((x.y() - domain_.min.y()) * inv_h_.y() - offset_y, sy - 1);
     const Index i0 = std::min<Index>(static_cast<Index>(qx), std::max<Index>(sx - 2, 0));

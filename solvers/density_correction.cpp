@@ -42,7 +42,7 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
     bool surface = false;
     for (const CellFace& cf : grid.cell_faces(c)) {
       if (w[cf.face] <= 0.0) continue;
-      const CellId nb = across(grid, cf.face, c);
+      const CellId nb = cf.neighbor;
       surface = surface || (nb != kNoCell && sys.cell_row[nb] < 0);
     }
     double error = density[c] - 1.0;

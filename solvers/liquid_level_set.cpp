@@ -114,7 +114,7 @@ void extend_into_colliders(const Grid& grid, const SolidGeometry& solids, CellFi
   for (CellId c : solids.cut_solid_cells) {
     if (phi[c] < 0.0) continue;
     for (const CellFace& cf : grid.cell_faces(c)) {
-      const CellId n = across(grid, cf.face, c);
+      const CellId n = cf.neighbor;
       if (n != kNoCell && solids.face_fluid_fraction[cf.face] > 0.0 && phi[n] < 0.0) {
         liquid_in_solid.push_back(c);
         break;
@@ -146,7 +146,7 @@ void liquid_level_set_hashed(const Grid& grid, const Particles& particles,
     const std::size_t ring_end = band.size();
     for (std::size_t k = ring_begin; k < ring_end; ++k)
       for (const CellFace& cf : grid.cell_faces(band[k])) {
-        const CellId n = across(grid, cf.face, band[k]);
+        const CellId n = cf.neighbor;
         if (n != kNoCell && !mark[n]) {
           mark[n] = 1;
           band.push_back(n);

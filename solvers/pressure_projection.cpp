@@ -54,7 +54,7 @@ PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
       const CellId c = sys.row_cell[row];
       for (const CellFace& cf : grid.cell_faces(c)) {
         if (w[cf.face] <= 0.0) continue;
-        const CellId nb = across(grid, cf.face, c);
+        const CellId nb = cf.neighbor;
         if (nb == kNoCell) continue;
         const Index nb_row = sys.cell_row[nb];
         if (nb_row < 0) {
@@ -84,7 +84,7 @@ PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
     for (const CellFace& cf : grid.cell_faces(c)) {
       const FaceId f = cf.face;
       if (w[f] <= 0.0) continue;
-      const CellId nb = across(grid, f, c);
+      const CellId nb = cf.neighbor;
       if (nb == kNoCell) continue;  // cannot happen: domain-boundary faces are closed
       const double k = w[f] * grid.face_area(f) / grid.face_cell_distance(f);
       const Index nb_row = sys.cell_row[nb];
@@ -171,15 +171,14 @@ void subtract_cell_gradient(const Grid& any_grid, const SolidGeometry& solids,
     for (const CellFace& cf : grid.cell_faces(c)) {
       const FaceId f = cf.face;
       if (w[f] <= 0.0) continue;
-      const auto cells = grid.face_cells(f);
-      const Index row_minus = row_of(cells[0]);
-      const Index row_plus = row_of(cells[1]);
+      // c is on the minus side of f when the face normal points out of it.
+      const Index row_nb = row_of(cf.neighbor);
+      const Index row_minus = cf.sign > 0 ? static_cast<Index>(row) : row_nb;
+      const Index row_plus = cf.sign > 0 ? row_nb : static_cast<Index>(row);
       if (cf.sign < 0 && row_minus >= 0) continue;  // the minus-side row writes this face
       double theta = 1.0;
-      if (row_minus < 0 || row_plus < 0) {
-        const CellId a = row_minus >= 0 ? cells[1] : cells[0];
-        theta = surface_fraction(liquid_phi[c], liquid_phi[a], min_surface_fraction);
-      }
+      if (row_nb < 0)
+        theta = surface_fraction(liquid_phi[c], liquid_phi[cf.neighbor], min_surface_fraction);
       const double q_minus = row_minus >= 0 ? q[row_minus] : 0.0;
       const double q_plus = row_plus >= 0 ? q[row_plus] : 0.0;
       field[f] -= scale * (q_plus - q_minus) / (theta * grid.face_cell_distance(f));

@@ -58,6 +58,7 @@ TEST_P(GridConformance, FaceCellsAndCellFacesAgree) {
       const auto cells = grid_->face_cells(cf.face);
       // sign +1: the face normal (+axis) points out of c, so c is on the minus side.
       EXPECT_EQ(cells[cf.sign > 0 ? 0 : 1], c);
+      EXPECT_EQ(cells[cf.sign > 0 ? 1 : 0], cf.neighbor);
     }
   }
   for (FaceId f = 0; f < grid_->num_faces(); ++f) {

@@ -216,7 +216,7 @@ TEST(LiquidLevelSetHashed, AgreesWithTheMacFieldNearTheFluid) {
       if (d[c] < 1.5 * h) compare[c] = true;
       if (phi_mac[c] < 0.0)
         for (const CellFace& cf : grid.cell_faces(c)) {
-          const CellId n = across(grid, cf.face, c);
+          const CellId n = cf.neighbor;
           if (n != kNoCell) compare[n] = true;
         }
     }
@@ -252,7 +252,7 @@ TEST(LiquidLevelSet, ExtendsTheLiquidIntoOpenColliderCells) {
     for (CellId c : solids.cut_solid_cells) {
       if (plain[c] < 0.0) continue;
       for (const CellFace& cf : grid.cell_faces(c)) {
-        const CellId n = across(grid, cf.face, c);
+        const CellId n = cf.neighbor;
         if (n != kNoCell && solids.face_fluid_fraction[cf.face] > 0.0 && plain[n] < 0.0) {
           expect_extended[c] = true;
           ++count;
