@@ -125,6 +125,15 @@ void multiply(const SparseMatrix& a, const Eigen::VectorXd& x, Eigen::VectorXd& 
   }, kParallelGrain);
 }
 
+// Sum over i in [0, n) of what row_pass(begin, end) returns for fixed blocks of rows: one
+// memory pass that updates vectors and returns its block's share of a dot product. The blocks
+// and their order are fixed, so the sum does not depend on the thread count.
+template <class RowPass>
+double fused_pass(std::size_t n, RowPass&& row_pass) {
+  return reduce_blocks_ordered(n, 0.0, row_pass, [](double u, double v) { return u + v; },
+                               kParallelGrain);
+}
+
 // Fixed-order sums (parallel_sum's blocks), so results do not depend on the thread count.
 double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
   return parallel_sum(static_cast<std::size_t>(u.size()), [&](std::size_t i) { return u[i] * v[i]; });
@@ -145,29 +154,51 @@ SolveReport Mic0PcgSolver::solve_scaled(const SparseMatrix& a, const Eigen::Vect
   report.setup_ms = setup.elapsed_ms();
   Stopwatch solve;
   const std::size_t n = static_cast<std::size_t>(a.rows());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* value = a.valuePtr();
   Eigen::VectorXd r(n), z(n), s(n), q(n);
   multiply(a, x, q);
   parallel_for(n, [&](std::size_t i) { r[i] = b[i] - q[i]; }, kParallelGrain);
   const double target = config_.tolerance * tolerance_scale * b_norm;
   double r_norm = std::sqrt(dot(r, r));
   if (r_norm > target) {
+    // Standard PCG (Bridson's Fig. 5.2), with the vector updates fused into three passes per
+    // iteration. q = A s is updated as A z + beta q (A s_new = A z + beta A s_old), so the new
+    // direction, its product and s.q come out of one pass over the matrix.
     apply_preconditioner(a, r, z);
     s = z;
+    multiply(a, s, q);
     double rho = dot(r, z);
+    double s_dot_q = dot(s, q);
     for (int it = 1; it <= config_.max_iterations; ++it) {
-      multiply(a, s, q);
-      const double alpha = rho / dot(s, q);
-      parallel_for(n, [&](std::size_t i) {
-        x[i] += alpha * s[i];
-        r[i] -= alpha * q[i];
-      }, kParallelGrain);
+      const double alpha = rho / s_dot_q;
+      const double r_dot_r = fused_pass(n, [&](std::size_t begin, std::size_t end) {
+        double sum = 0.0;
+        for (std::size_t i = begin; i < end; ++i) {
+          x[i] += alpha * s[i];
+          r[i] -= alpha * q[i];
+          sum += r[i] * r[i];
+        }
+        return sum;
+      });
       report.iterations = it;
-      r_norm = std::sqrt(dot(r, r));
+      r_norm = std::sqrt(r_dot_r);
       if (r_norm <= target) break;
       apply_preconditioner(a, r, z);
       const double rho_new = dot(r, z);
       const double beta = rho_new / rho;
-      parallel_for(n, [&](std::size_t i) { s[i] = z[i] + beta * s[i]; }, kParallelGrain);
+      s_dot_q = fused_pass(n, [&](std::size_t begin, std::size_t end) {
+        double sum = 0.0;
+        for (std::size_t i = begin; i < end; ++i) {
+          double az = 0.0;
+          for (int k = outer[i]; k < outer[i + 1]; ++k) az += value[k] * z[inner[k]];
+          q[i] = az + beta * q[i];
+          s[i] = z[i] + beta * s[i];
+          sum += s[i] * q[i];
+        }
+        return sum;
+      });
       rho = rho_new;
     }
   }
