@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <cmath>
 #include <cstdio>
 #include <ostream>
 #include <string>
@@ -20,8 +21,14 @@ struct BenchRun {
   long substeps = 0;
   std::size_t particles = 0;
   double wall_ms = 0.0;
+  double bytes_per_particle = 0.0;  // particle arrays and their bins, as allocated
   std::array<double, static_cast<int>(Stage::kCount)> stage_ms{};
 };
+
+template <class T>
+double bytes_of(const std::vector<T>& v) {
+  return static_cast<double>(v.capacity() * sizeof(T));
+}
 
 BenchRun bench_once(const SceneConfig& config, int threads) {
   ThreadLimit limit(threads);
@@ -37,6 +44,11 @@ BenchRun bench_once(const SceneConfig& config, int threads) {
   }
   run.wall_ms = wall.elapsed_ms();
   run.frames = config.time.frames;
+  const SimState& st = sim.state();
+  if (run.particles > 0)
+    run.bytes_per_particle = (bytes_of(st.particles.position) + bytes_of(st.particles.velocity) +
+                              bytes_of(st.bins.particle_cell) + bytes_of(st.bins.order)) /
+                             static_cast<double>(run.particles);
   return run;
 }
 
@@ -81,6 +93,11 @@ void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostr
     print_row(std::string(kStageNames[k]),
               [k](const BenchRun& r) { return r.stage_ms[k] / std::max<long>(1, r.substeps); });
   print_row("total", [](const BenchRun& r) { return r.wall_ms / std::max<long>(1, r.substeps); });
+  out << "ms per frame by stage\n";
+  for (int k = 0; k < static_cast<int>(Stage::kCount); ++k)
+    print_row(std::string(kStageNames[k]),
+              [k](const BenchRun& r) { return r.stage_ms[k] / std::max(1, r.frames); });
+  print_row("total", [](const BenchRun& r) { return r.wall_ms / std::max(1, r.frames); });
   for (const BenchRun& r : runs) {
     std::snprintf(line, sizeof(line),
                   "threads=%d: %.3f s wall, %ld substeps, %.2f ms per frame, %.3g particle-substeps/s\n",
@@ -88,14 +105,17 @@ void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostr
                   r.particles * static_cast<double>(r.substeps) / (r.wall_ms / 1000.0));
     out << line;
   }
-  std::snprintf(line, sizeof(line), "peak resident memory: %.1f MiB\n", peak_rss_mib());
+  std::snprintf(line, sizeof(line),
+                "peak resident memory: %.1f MiB; particle storage: %.0f bytes per particle\n",
+                peak_rss_mib(), base.bytes_per_particle);
   out << line;
 
   if (options.json) {
     std::string j = "{\n  \"scene\": \"" + config.source.string() + "\",\n  \"frames\": " +
                     std::to_string(base.frames) + ",\n  \"particles\": " +
                     std::to_string(base.particles) + ",\n  \"peak_rss_mib\": " +
-                    std::to_string(peak_rss_mib()) + ",\n  \"runs\": [\n";
+                    std::to_string(peak_rss_mib()) + ",\n  \"bytes_per_particle\": " +
+                    std::to_string(base.bytes_per_particle) + ",\n  \"runs\": [\n";
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const BenchRun& r = runs[i];
       j += "    {\"threads\": " + std::to_string(r.threads) + ", \"substeps\": " +
@@ -108,6 +128,42 @@ void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostr
     }
     j += "  ]\n}\n";
     write_file_atomically(*options.json, j);
+  }
+}
+
+void run_scaling(const std::vector<SceneConfig>& configs, int threads, std::ostream& out) {
+  char line[256];
+  out << "time per substep against grid size (" << threads << " thread"
+      << (threads == 1 ? "" : "s") << ")\n";
+  std::snprintf(line, sizeof(line), "%12s %10s %10s %9s %14s %16s\n", "resolution", "cells",
+                "particles", "substeps", "ms/substep", "ns/particle-step");
+  out << line;
+  if (!configs.empty()) {  // warm-up: thread pool start and first-touch costs off the table
+    SceneConfig warm = configs.front();
+    warm.time.frames = 1;
+    bench_once(warm, threads);
+  }
+  // Least-squares fit of log(ms per substep) = a + exponent * log(cells).
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (const SceneConfig& config : configs) {
+    const BenchRun r = bench_once(config, threads);
+    const double cells =
+        static_cast<double>(config.grid.resolution[0]) * config.grid.resolution[1];
+    const double ms = r.wall_ms / std::max<long>(1, r.substeps);
+    std::snprintf(line, sizeof(line), "%5d x %-5d %10.0f %10zu %9ld %14.3f %16.1f\n",
+                  config.grid.resolution[0], config.grid.resolution[1], cells, r.particles,
+                  r.substeps, ms, r.particles > 0 ? 1e6 * ms / r.particles : 0.0);
+    out << line;
+    sx += std::log(cells);
+    sy += std::log(ms);
+    sxx += std::log(cells) * std::log(cells);
+    sxy += std::log(cells) * std::log(ms);
+  }
+  const double n = static_cast<double>(configs.size());
+  if (configs.size() >= 2 && n * sxx - sx * sx > 0.0) {
+    std::snprintf(line, sizeof(line), "fitted: ms per substep ~ cells^%.3f\n",
+                  (n * sxy - sx * sy) / (n * sxx - sx * sx));
+    out << line;
   }
 }
 

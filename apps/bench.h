@@ -18,4 +18,8 @@ struct BenchOptions {
 // Runs config (time.frames frames, no output files) once per thread count; prints the table.
 void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostream& out);
 
+// Runs each config (the same scene at growing resolutions) at one thread count and prints the
+// time per substep against the cell count with the fitted exponent (log-log least squares).
+void run_scaling(const std::vector<SceneConfig>& configs, int threads, std::ostream& out);
+
 }  // namespace tide

@@ -39,6 +39,7 @@ Simulation::Simulation(const SceneConfig& config) : config_(config) {
       Vec2(config_.grid.resolution[0], config_.grid.resolution[1]));
   seed_particles(grid_->domain(), h, config_.fluid_regions, config_.colliders, config_.particles,
                  state_.particles);
+  state_.particles.shrink_to_fit();
   particle_mass_ = config_.step.density * h.x() * h.y() / config_.particles.per_cell;
   state_.cell_pressure.setZero(grid_->num_cells());
   state_.face_velocity.setZero(grid_->num_faces());

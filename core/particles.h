@@ -21,6 +21,11 @@ struct Particles {
     position.push_back(x);
     velocity.push_back(v);
   }
+  // Returns the slack push_back left (up to half the arrays) once seeding is done.
+  void shrink_to_fit() {
+    position.shrink_to_fit();
+    velocity.shrink_to_fit();
+  }
 };
 
 }  // namespace tide

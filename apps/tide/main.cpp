@@ -3,7 +3,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -62,6 +64,9 @@ options:
   --frames N              frames per run (default: time.frames of the scene)
   --set KEY=VALUE         override a scene key (repeatable)
   --json FILE             also write the results as JSON
+  --resolutions LIST      instead: run at each grid width in LIST (comma-separated; the height
+                          keeps the scene's aspect ratio) at the first thread count, and print
+                          the time per substep against the cell count with its fitted exponent
 )";
 
 int parse_int(std::string_view flag, std::string_view text, int min_value) {
@@ -71,6 +76,18 @@ int parse_int(std::string_view flag, std::string_view text, int min_value) {
     throw InputError(std::string(flag) + " " + std::string(text) + ": expected an integer >= " +
                      std::to_string(min_value));
   return value;
+}
+
+// A comma-separated list of integers >= min_value.
+std::vector<int> parse_int_list(std::string_view flag, const std::string& list, int min_value) {
+  std::vector<int> values;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    values.push_back(parse_int(flag, std::string_view(list).substr(start, comma - start), min_value));
+    start = comma + 1;
+  }
+  return values;
 }
 
 // A YAML single-quoted scalar holding `text` literally (only ' needs doubling there).
@@ -137,6 +154,7 @@ int cmd_run(Args& args) {
 int cmd_bench(Args& args) {
   std::optional<std::string> scene;
   std::vector<std::string> overrides;
+  std::vector<int> resolutions;
   tide::BenchOptions options;
   while (!args.done()) {
     const std::string a = args.words[args.next++];
@@ -144,14 +162,9 @@ int cmd_bench(Args& args) {
       std::cout << kBenchHelp;
       return 0;
     } else if (a == "--threads") {
-      options.threads.clear();
-      const std::string list = args.take_value(a);
-      std::size_t start = 0;
-      while (start <= list.size()) {
-        const std::size_t comma = std::min(list.find(',', start), list.size());
-        options.threads.push_back(parse_int(a, std::string_view(list).substr(start, comma - start), 1));
-        start = comma + 1;
-      }
+      options.threads = parse_int_list(a, args.take_value(a), 1);
+    } else if (a == "--resolutions") {
+      resolutions = parse_int_list(a, args.take_value(a), 1);
     } else if (a == "--frames") {
       overrides.push_back("time.frames=" + std::to_string(parse_int(a, args.take_value(a), 1)));
     } else if (a == "--set") {
@@ -169,6 +182,19 @@ int cmd_bench(Args& args) {
   if (!scene) throw InputError("tide bench: missing SCENE.yaml (see tide bench --help)");
   const tide::SceneConfig config = tide::load_scene_config(*scene, overrides);
   try {
+    if (!resolutions.empty()) {
+      std::vector<tide::SceneConfig> configs;
+      for (int nx : resolutions) {
+        const long ny = std::max<long>(
+            1, std::lround(static_cast<double>(nx) * config.grid.resolution[1] /
+                           config.grid.resolution[0]));
+        std::vector<std::string> at = overrides;
+        at.push_back("domain.resolution=[" + std::to_string(nx) + "," + std::to_string(ny) + "]");
+        configs.push_back(tide::load_scene_config(*scene, at));
+      }
+      tide::run_scaling(configs, options.threads.front(), std::cout);
+      return 0;
+    }
     tide::run_bench(config, options, std::cout);
   } catch (const tide::NotImplementedError& e) {
     throw tide::NotImplementedError(*scene + ": " + e.what());

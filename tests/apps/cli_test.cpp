@@ -564,3 +564,28 @@ TEST_F(CliTest, BenchPrintsEveryStageAndWritesJson) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(CliTest, BenchReportsPerFrameTimesAndParticleStorage) {
+  const Result r = tide({"bench", kDamBreak, "--threads", "1", "--frames", "2", "--set", kSmall});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "ms per frame by stage")) << r.out;
+  // Position and velocity (2 x 16 bytes) plus the bin arrays (2 x 4 bytes) per particle.
+  EXPECT_TRUE(contains(r.out, "particle storage: 40 bytes per particle")) << r.out;
+}
+
+TEST_F(CliTest, BenchResolutionsFitsTheCostExponent) {
+  const Result r = tide({"bench", kDamBreak, "--frames", "1", "--resolutions", "16,32"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "16 x 16")) << r.out;
+  EXPECT_TRUE(contains(r.out, "32 x 32")) << r.out;
+  // The exponent itself is a timing (not asserted here; the README reports measured ones).
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("fitted: ms per substep ~ cells\\^-?[0-9]+\\.[0-9]+")))
+      << r.out;
+  const Result bad = tide({"bench", kDamBreak, "--resolutions", "16,x"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_TRUE(contains(bad.err, "--resolutions")) << bad.err;
+}
+
+}  // namespace

@@ -574,3 +574,25 @@ TEST_F(SceneConfigTest, ErrorsInTheFileStillNameTheFileBesideOverrides) {
 
 }  // namespace
 }  // namespace tide
+
+namespace tide {
+namespace {
+
+// Every bundled scene loads: a typo in a shipped config is caught here, not by a user.
+TEST(BundledScenes, EveryConfigLoads) {
+  int count = 0;
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(std::string(TIDE_SOURCE_DIR) + "/configs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    EXPECT_NO_THROW({
+      const SceneConfig c = load_scene_config(entry.path(), {});
+      EXPECT_GT(c.grid.resolution[0], 0);
+    });
+    ++count;
+  }
+  EXPECT_GE(count, 7);
+}
+
+}  // namespace
+}  // namespace tide
