@@ -1,6 +1,7 @@
 // tide: the command line (contract.md). Exit status: 0 success, 2 bad input, 3 the simulation
 // failed, 1 anything unexpected.
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -205,6 +206,12 @@ int cmd_bench(Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Every substep builds vectors and matrices of the same sizes (megabytes on large grids).
+  // glibc would hand blocks above its mmap threshold back to the kernel on free and take them
+  // again with fresh, zero-filled pages on the next substep: on the 1024^2 dam break that was
+  // 50,000 page faults per frame. Keep freed memory in the heap instead.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   Args args;
   for (int i = 1; i < argc; ++i) args.words.emplace_back(argv[i]);
   try {
