@@ -87,6 +87,28 @@ double parallel_max(std::size_t n, double identity, Fn&& value) {
                                  [](double a, double b) { return a > b ? a : b; });
 }
 
+// The indices i in [0, n) with keep(i), in increasing order: fixed blocks are scanned in
+// parallel, counted, and copied to their offsets, so the result is the same at any thread count.
+template <class Index, class Keep>
+std::vector<Index> parallel_collect(std::size_t n, Keep&& keep, std::size_t block = 16384) {
+  const std::size_t blocks = (n + block - 1) / block;
+  std::vector<std::size_t> offset(blocks + 1, 0);
+  parallel_for(blocks, [&](std::size_t b) {
+    std::size_t count = 0;
+    for (std::size_t i = b * block, end = std::min(n, (b + 1) * block); i < end; ++i)
+      count += keep(i) ? 1 : 0;
+    offset[b + 1] = count;
+  }, 1);
+  for (std::size_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
+  std::vector<Index> out(offset[blocks]);
+  parallel_for(blocks, [&](std::size_t b) {
+    std::size_t k = offset[b];
+    for (std::size_t i = b * block, end = std::min(n, (b + 1) * block); i < end; ++i)
+      if (keep(i)) out[k++] = static_cast<Index>(i);
+  }, 1);
+  return out;
+}
+
 // Limits oneTBB to `threads` workers while alive (0 = all cores).
 class ThreadLimit {
  public:

@@ -1,5 +1,7 @@
 #include "solvers/extrapolation.h"
 
+#include <atomic>
+
 #include "core/parallel.h"
 
 namespace tide {
@@ -7,18 +9,18 @@ namespace tide {
 std::size_t extrapolate_velocity(const Grid& grid, int layers,
                                  std::vector<std::uint8_t>& face_valid, FaceField& u) {
   const Index faces = grid.num_faces();
-  // The first front: invalid neighbours of valid faces, each once, in increasing id order of
-  // discovery (deterministic). `queued` marks faces already in a front.
+  // The first front: invalid neighbours of valid faces, marked in parallel (two valid faces
+  // marking the same neighbour store the same 1: atomic stores, no race) and collected in
+  // increasing id. A layer's values depend only on which faces were valid before it, never on
+  // the order within the front. `queued` marks faces already in a front.
   std::vector<std::uint8_t> queued(faces, 0);
-  std::vector<FaceId> front;
-  for (FaceId f = 0; f < faces; ++f) {
-    if (!face_valid[f]) continue;
-    for (FaceId nb : grid.face_neighbors(f))
-      if (!face_valid[nb] && !queued[nb]) {
-        queued[nb] = 1;
-        front.push_back(nb);
-      }
-  }
+  parallel_for(static_cast<std::size_t>(faces), [&](std::size_t f) {
+    if (!face_valid[f]) return;
+    for (FaceId nb : grid.face_neighbors(static_cast<FaceId>(f)))
+      if (!face_valid[nb]) std::atomic_ref<std::uint8_t>(queued[nb]).store(1, std::memory_order_relaxed);
+  }, 8192);
+  std::vector<FaceId> front = parallel_collect<FaceId>(
+      static_cast<std::size_t>(faces), [&](std::size_t f) { return queued[f] != 0; });
   std::size_t filled = 0;
   std::vector<double> value;
   std::vector<FaceId> next;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/parallel.h"
 #include "core/timer.h"
 #include "solvers/body_force.h"
 #include "solvers/extrapolation.h"
@@ -32,7 +33,8 @@ StepStats flip_step(const Grid& grid, const SolidGeometry& solids, const StepPar
   // same): the level set marks cells liquid up to r beyond the particles, and a 0 left on their
   // faces would read as a velocity jump to the projection and brake a moving blob.
   s.face_valid.resize(grid.num_faces());
-  for (Index f = 0; f < grid.num_faces(); ++f) s.face_valid[f] = s.face_weight[f] > 0.0;
+  parallel_for(static_cast<std::size_t>(grid.num_faces()),
+               [&](std::size_t f) { s.face_valid[f] = s.face_weight[f] > 0.0; }, 32768);
   extrapolate_velocity(grid, extrapolation_layers, s.face_valid, s.face_velocity);
   if (flip_ratio > 0.0) s.face_velocity_saved = s.face_velocity;
   liquid_level_set(grid, s.particles, s.bins, solids, p.surface, s.liquid_phi);

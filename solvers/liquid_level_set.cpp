@@ -1,6 +1,7 @@
 #include "solvers/liquid_level_set.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "core/parallel.h"
@@ -68,17 +69,19 @@ void level_set_mac(const MacGrid& grid, const Particles& particles, const Partic
   const double h = grid.min_cell_size();
   const double r = sp.radius_cells() * h;
   const Index nx = grid.nx(), ny = grid.ny();
-  // Cells within 2 rings of an occupied cell, each listed once, in increasing id.
+  // Cells within 2 rings of an occupied cell, each listed once, in increasing id. Marks are
+  // set in parallel (a cell marked by two occupied cells gets the same 1 twice: atomic stores,
+  // no race), and collected in order.
   std::vector<std::uint8_t> mark(grid.num_cells(), 0);
-  for (CellId c : bins.occupied) {
+  parallel_for(bins.occupied.size(), [&](std::size_t k) {
+    const CellId c = bins.occupied[k];
     const Index i = c % nx, j = c / nx;
     for (Index jj = std::max<Index>(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
       for (Index ii = std::max<Index>(0, i - 2); ii <= std::min(nx - 1, i + 2); ++ii)
-        mark[grid.cell(ii, jj)] = 1;
-  }
-  std::vector<CellId> band;
-  for (CellId c = 0; c < grid.num_cells(); ++c)
-    if (mark[c]) band.push_back(c);
+        std::atomic_ref<std::uint8_t>(mark[grid.cell(ii, jj)]).store(1, std::memory_order_relaxed);
+  }, 4096);
+  const std::vector<CellId> band = parallel_collect<CellId>(
+      static_cast<std::size_t>(grid.num_cells()), [&](std::size_t c) { return mark[c] != 0; });
   auto occupied = [&](Index i, Index j) {
     // Outside the domain counts as occupied: a wall is not air.
     if (i < 0 || j < 0 || i >= nx || j >= ny) return true;

@@ -347,6 +347,37 @@ TEST(BinParticles, ListsEveryParticleOnceInItsOwnCellInIncreasingIndexOrder) {
     EXPECT_EQ(bins.cell_start[c + 1] - bins.cell_start[c], count[c]) << c;
 }
 
+TEST(BinParticles, LargeParticleSetsBinLikeAStableSortAtAnyThreadCount) {
+  // 200,000 particles (above the size where binning goes parallel) in random order on a
+  // 128 x 128 grid: the bins must equal a stable sort of the indices by cell, at 1 and 2 threads.
+  const MacGrid grid(kUnit, 128, 128);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.05, 1.05);  // some outside: clamped into edge cells
+  Particles q;
+  for (int k = 0; k < 200000; ++k) q.push_back(Vec2(u(rng), u(rng)), Vec2::Zero());
+  std::vector<CellId> cell(q.size());
+  for (std::size_t k = 0; k < q.size(); ++k) cell[k] = grid.locate(q.position[k]);
+  std::vector<Index> want(q.size());
+  for (std::size_t k = 0; k < want.size(); ++k) want[k] = static_cast<Index>(k);
+  std::stable_sort(want.begin(), want.end(), [&](Index a, Index b) { return cell[a] < cell[b]; });
+  for (int threads : {1, 2}) {
+    ThreadLimit limit(threads);
+    ParticleBins bins;
+    bin_particles(grid, q, bins);
+    EXPECT_EQ(bins.order, want) << threads << " threads";
+    EXPECT_EQ(bins.particle_cell, cell);
+    for (std::size_t k = 0; k < want.size(); ++k) {
+      const CellId c = cell[want[k]];
+      ASSERT_LE(bins.cell_start[c], static_cast<Index>(k));
+      ASSERT_GT(bins.cell_start[c + 1], static_cast<Index>(k));
+    }
+    std::vector<CellId> occupied(cell.begin(), cell.end());
+    std::sort(occupied.begin(), occupied.end());
+    occupied.erase(std::unique(occupied.begin(), occupied.end()), occupied.end());
+    EXPECT_EQ(bins.occupied, occupied);
+  }
+}
+
 TEST(BinParticles, NoParticlesGivesEmptyBins) {
   const MacGrid grid(kUnit, 8, 4);
   ParticleBins bins;
