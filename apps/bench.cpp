@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <ostream>
 #include <string>
+#include <string_view>
+#include <tuple>
+#include <utility>
 
 #include "apps/output_files.h"
 #include "apps/simulation.h"
@@ -14,6 +17,20 @@
 namespace tide {
 namespace {
 
+// A linear solver's reports summed over a run (residual: the largest).
+struct SolverTotals {
+  long iterations = 0;
+  double residual = 0.0;
+  double setup_ms = 0.0;
+  double solve_ms = 0.0;
+  void add(long its, double res, double setup, double solve) {
+    iterations += its;
+    residual = std::max(residual, res);
+    setup_ms += setup;
+    solve_ms += solve;
+  }
+};
+
 struct BenchRun {
   int threads = 0;
   int frames = 0;
@@ -21,6 +38,7 @@ struct BenchRun {
   std::size_t particles = 0;
   double wall_ms = 0.0;
   std::array<double, static_cast<int>(Stage::kCount)> stage_ms{};
+  SolverTotals pressure, viscosity;
 };
 
 BenchRun bench_once(const SceneConfig& config, int threads) {
@@ -34,6 +52,10 @@ BenchRun bench_once(const SceneConfig& config, int threads) {
     const FrameReport r = sim.advance_frame();
     run.substeps += r.substeps;
     for (int k = 0; k < static_cast<int>(Stage::kCount); ++k) run.stage_ms[k] += r.stage_ms[k];
+    run.pressure.add(r.pressure_iterations, r.pressure_residual, r.pressure_setup_ms,
+                     r.pressure_solve_ms);
+    run.viscosity.add(r.viscosity_iterations, r.viscosity_residual, r.viscosity_setup_ms,
+                      r.viscosity_solve_ms);
   }
   run.wall_ms = wall.elapsed_ms();
   run.frames = config.time.frames;
@@ -81,6 +103,23 @@ void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostr
     print_row(std::string(kStageNames[k]),
               [k](const BenchRun& r) { return r.stage_ms[k] / std::max<long>(1, r.substeps); });
   print_row("total", [](const BenchRun& r) { return r.wall_ms / std::max<long>(1, r.substeps); });
+  // The linear solvers' own reports (SolveReport), per substep.
+  const bool viscous = config.step.viscosity > 0.0;
+  for (const auto& [system, member, solver] :
+       {std::tuple{"pressure", &BenchRun::pressure, &config.step.pressure_solver},
+        std::tuple{"viscosity", &BenchRun::viscosity, &config.step.viscosity_solver}}) {
+    if (std::string_view(system) == "viscosity" && !viscous) continue;
+    out << system << " solver " << solver->name << " (per substep):\n";
+    const auto per_substep = [&](double v, const BenchRun& r) { return v / std::max<long>(1, r.substeps); };
+    print_row("  iterations", [&](const BenchRun& r) { return per_substep((r.*member).iterations, r); });
+    print_row("  setup_ms", [&](const BenchRun& r) { return per_substep((r.*member).setup_ms, r); });
+    print_row("  solve_ms", [&](const BenchRun& r) { return per_substep((r.*member).solve_ms, r); });
+    for (const BenchRun& r : runs) {
+      std::snprintf(line, sizeof(line), "  threads=%d: largest relative residual %.3g\n", r.threads,
+                    (r.*member).residual);
+      out << line;
+    }
+  }
   for (const BenchRun& r : runs) {
     std::snprintf(line, sizeof(line),
                   "threads=%d: %.3f s wall, %ld substeps, %.2f ms per frame, %.3g particle-substeps/s\n",
@@ -104,7 +143,15 @@ void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostr
       for (int k = 0; k < static_cast<int>(Stage::kCount); ++k)
         j += std::string(k ? ", " : "") + "\"" + std::string(kStageNames[k]) +
              "\": " + std::to_string(r.stage_ms[k]);
-      j += "}}" + std::string(i + 1 < runs.size() ? "," : "") + "\n";
+      j += "}";
+      for (const auto& [system, totals] :
+           {std::pair{"pressure", &r.pressure}, std::pair{"viscosity", &r.viscosity}})
+        j += std::string(", \"") + system + "_solver\": {\"iterations\": " +
+             std::to_string(totals->iterations) + ", \"max_residual\": " +
+             std::to_string(totals->residual) + ", \"setup_ms\": " +
+             std::to_string(totals->setup_ms) + ", \"solve_ms\": " +
+             std::to_string(totals->solve_ms) + "}";
+      j += "}" + std::string(i + 1 < runs.size() ? "," : "") + "\n";
     }
     j += "  ]\n}\n";
     write_file_atomically(*options.json, j);

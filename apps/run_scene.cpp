@@ -26,7 +26,8 @@ const std::vector<std::string>& stats_columns() {
                                "pressure_converged", "pressure_unknowns",
                                "pressure_setup_ms", "pressure_solve_ms",
                                "viscosity_iterations", "viscosity_residual",
-                               "viscosity_converged", "interior_density"};
+                               "viscosity_converged", "interior_density",
+                               "viscosity_setup_ms", "viscosity_solve_ms"};
     for (std::string_view stage : kStageNames) c.push_back("ms_" + std::string(stage));
     return c;
   }();
@@ -55,7 +56,9 @@ std::vector<double> stats_row(const FrameReport& r, const StateMeasures& m, std:
                           static_cast<double>(r.viscosity_iterations),
                           r.viscosity_residual,
                           r.viscosity_converged ? 1.0 : 0.0,
-                          r.interior_density};
+                          r.interior_density,
+                          r.viscosity_setup_ms,
+                          r.viscosity_solve_ms};
   for (double ms : r.stage_ms) row.push_back(ms);
   return row;
 }

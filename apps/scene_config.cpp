@@ -89,7 +89,9 @@ std::string unknown_key_message(std::string_view key, const std::vector<std::str
       suggestion = v;
     }
   }
-  if (!suggestion.empty()) return "unknown key; did you mean '" + suggestion + "'?";
+  // The valid names always follow, so that a near miss still shows what else is there.
+  if (!suggestion.empty())
+    return "unknown key; did you mean '" + suggestion + "'? (expected one of: " + join(valid) + ")";
   return "unknown key; expected one of: " + join(valid);
 }
 
@@ -565,6 +567,66 @@ void add_solver_keys(std::vector<KeySpec>& specs, const std::string& prefix,
          return kPolicyNames[(c.step.*member).on_nonconvergence == NonConvergencePolicy::kWarn ? 0
                                                                                                : 1];
        }});
+  specs.push_back(
+      {prefix + ".warm_start", "true or false", "-",
+       "Start the " + stage + " solve from the previous solution (" +
+           (stage == "pressure" ? "the last substep's pressure" : "the explicit velocity") +
+           ") instead of 0.",
+       [member](const Field& f, SceneConfig& c, ReadState&) {
+         (c.step.*member).warm_start = read_bool(f);
+       },
+       [member](const SceneConfig& c) {
+         return std::string((c.step.*member).warm_start ? "true" : "false");
+       }});
+  // Per-method parameters, nested under the method: PREFIX.METHOD.PARAMETER, as the registry
+  // declares them (an unknown parameter is an unknown key under PREFIX.METHOD).
+  for (const std::string& method : solver_names()) {
+    for (const SolverParameter& p : linear_solver_parameters(method)) {
+      const std::string key = method + "." + std::string(p.name);
+      std::string type;
+      switch (p.type) {
+        case SolverParameterType::kNumber:
+          type = "number in [" + format_double(p.min) + ", " + format_double(p.max) + "]";
+          break;
+        case SolverParameterType::kInteger:
+          type = "integer in [" + std::to_string(static_cast<long long>(p.min)) + ", " +
+                 std::to_string(static_cast<long long>(p.max)) + "]";
+          break;
+        case SolverParameterType::kBool:
+          type = "true or false";
+          break;
+      }
+      specs.push_back(
+          {prefix + "." + key, type, "-",
+           std::string(p.meaning) + " (" + method + " only).",
+           [member, key, p, type](const Field& f, SceneConfig& c, ReadState&) {
+             double v = 0.0;
+             if (p.type == SolverParameterType::kBool) {
+               v = read_bool(f) ? 1.0 : 0.0;
+             } else if (p.type == SolverParameterType::kInteger) {
+               v = static_cast<double>(read_integer(f, static_cast<std::int64_t>(p.min),
+                                                    static_cast<std::int64_t>(p.max), "an " + type));
+             } else {
+               v = read_number(f);
+               if (!(v >= p.min && v <= p.max))
+                 f.fail("got " + describe(f.node) + " (out of range)", "a " + type);
+             }
+             (c.step.*member).parameters[key] = v;
+           },
+           [member, method, p](const SceneConfig& c) {
+             const double v = solver_parameter(c.step.*member, method, p);
+             switch (p.type) {
+               case SolverParameterType::kBool:
+                 return std::string(v != 0.0 ? "true" : "false");
+               case SolverParameterType::kInteger:
+                 return std::to_string(static_cast<long long>(v));
+               case SolverParameterType::kNumber:
+                 break;
+             }
+             return format_double(v);
+           }});
+    }
+  }
 }
 
 std::vector<KeySpec> build_key_specs() {

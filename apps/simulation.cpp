@@ -88,6 +88,8 @@ FrameReport Simulation::advance_frame() {
     report.pressure_unknowns = step.projection.unknowns;
     report.viscosity_iterations += step.viscosity.iterations;
     report.viscosity_residual = std::max(report.viscosity_residual, step.viscosity.residual);
+    report.viscosity_setup_ms += step.viscosity.setup_ms;
+    report.viscosity_solve_ms += step.viscosity.solve_ms;
 
     // Checks after the step, naming the first stage whose output is wrong.
     if (!std::isfinite(ps.residual) || !std::isfinite(step.projection.divergence_max))

@@ -29,6 +29,8 @@ struct FrameReport {
   bool pressure_converged = true;
   long viscosity_iterations = 0;
   double viscosity_residual = 0.0;
+  double viscosity_setup_ms = 0.0;
+  double viscosity_solve_ms = 0.0;
   bool viscosity_converged = true;
   double divergence_max = 0.0;  // largest after-projection divergence of the frame [1/s]
   Index pressure_unknowns = 0;  // of the last substep

@@ -58,7 +58,7 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
   make_rhs_consistent(sys);
 
   Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
-  stats.solve = solver.solve(sys.matrix, sys.rhs, q);
+  stats.solve = solver.solve(sys.matrix, pressure_layout(grid, solids, sys), sys.rhs, q);
 
   // Displacement -grad q on faces, extended a little into air, then interpolated at particles.
   FaceField displacement = FaceField::Zero(grid.num_faces());

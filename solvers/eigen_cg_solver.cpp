@@ -8,8 +8,8 @@
 namespace tide {
 
 EigenCgSolver::EigenCgSolver(const LinearSolverConfig& config,
-                             EigenCgPreconditioner preconditioner)
-    : config_(config), preconditioner_(preconditioner) {}
+                             EigenCgPreconditioner preconditioner, double ic_initial_shift)
+    : config_(config), preconditioner_(preconditioner), ic_initial_shift_(ic_initial_shift) {}
 
 std::string_view EigenCgSolver::name() const {
   return preconditioner_ == EigenCgPreconditioner::kDiagonal ? "cg" : "iccg";
@@ -41,8 +41,9 @@ SolveReport run_cg(Cg& cg, const LinearSolverConfig& config, double tolerance,
 
 }  // namespace
 
-SolveReport EigenCgSolver::solve_scaled(const SparseMatrix& a, const Eigen::VectorXd& b,
-                                        Eigen::VectorXd& x, double tolerance_scale) {
+SolveReport EigenCgSolver::solve_scaled(const SparseMatrix& a, const SystemLayout& /*layout*/,
+                                        const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                        double tolerance_scale) {
   const double tolerance = config_.tolerance * tolerance_scale;
   // Eigen's CG reads only one triangle when told the matrix is symmetric (Lower|Upper reads the
   // full row-major matrix, which is the fastest product for RowMajor storage).
@@ -55,6 +56,7 @@ SolveReport EigenCgSolver::solve_scaled(const SparseMatrix& a, const Eigen::Vect
   Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
                            Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>
       cg;
+  cg.preconditioner().setInitialShift(ic_initial_shift_);
   return run_cg(cg, config_, tolerance, a, b, x);
 }
 

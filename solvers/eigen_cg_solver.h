@@ -13,16 +13,21 @@ enum class EigenCgPreconditioner { kDiagonal, kIncompleteCholesky };
 
 class EigenCgSolver final : public LinearSolver {
  public:
-  EigenCgSolver(const LinearSolverConfig& config, EigenCgPreconditioner preconditioner);
+  // ic_initial_shift: Eigen's IncompleteCholesky initial diagonal shift (Lin & More 1999), used
+  // by iccg only.
+  EigenCgSolver(const LinearSolverConfig& config, EigenCgPreconditioner preconditioner,
+                double ic_initial_shift = 1e-3);
   std::string_view name() const override;
 
  protected:
-  SolveReport solve_scaled(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+  SolveReport solve_scaled(const SparseMatrix& a, const SystemLayout& layout,
+                           const Eigen::VectorXd& b, Eigen::VectorXd& x,
                            double tolerance_scale) override;
 
  private:
   LinearSolverConfig config_;
   EigenCgPreconditioner preconditioner_;
+  double ic_initial_shift_;
 };
 
 }  // namespace tide

@@ -47,7 +47,8 @@ StepStats flip_step(const Grid& grid, const SolidGeometry& solids, const StepPar
     stats.viscosity = apply_viscosity(
         grid, solids, s.liquid_phi, dt,
         ViscosityParams{.viscosity = p.viscosity, .density = p.density,
-                        .no_slip_walls = std::isinf(p.friction)},
+                        .no_slip_walls = std::isinf(p.friction),
+                        .warm_start = p.viscosity_solver.warm_start},
         solvers.viscosity, s.face_velocity);
   lap(Stage::kViscosity);
 
@@ -58,7 +59,9 @@ StepStats flip_step(const Grid& grid, const SolidGeometry& solids, const StepPar
   // face_velocity <- divergence-free; cell_pressure, face_valid
   stats.projection = project_pressure(
       grid, solids, s.liquid_phi, dt,
-      ProjectionParams{.density = p.density, .min_surface_fraction = p.min_surface_fraction},
+      ProjectionParams{.density = p.density,
+                       .min_surface_fraction = p.min_surface_fraction,
+                       .warm_start = p.pressure_solver.warm_start},
       solvers.pressure, s.face_velocity, s.cell_pressure, s.face_valid);
   lap(Stage::kPressure);
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "solvers/cholmod_solver.h"
 #include "solvers/eigen_cg_solver.h"
 #include "solvers/mic0_pcg_solver.h"
 
@@ -14,24 +15,70 @@ namespace {
 struct Entry {
   std::string_view name;
   std::string_view summary;
-  std::function<std::unique_ptr<LinearSolver>(const LinearSolverConfig&)> make;
+  std::vector<SolverParameter> parameters;
+  // Builds the solver; `value(i)` is the configured value of parameters[i].
+  std::function<std::unique_ptr<LinearSolver>(const LinearSolverConfig&,
+                                              const std::function<double(int)>& value)>
+      make;
 };
 
-// The table of registered solvers. Adding a solver: one file in solvers/, one line here.
-const std::array<Entry, 3>& registry() {
-  static const std::array<Entry, 3> entries{{
-      {"cg", "Eigen conjugate gradients, diagonal (Jacobi) preconditioner",
-       [](const LinearSolverConfig& c) {
+using Type = SolverParameterType;
+
+// The table of registered solvers. Adding a solver: one file in solvers/, one entry here (its
+// parameters are then scene keys, listed by `tide solvers` and `tide run --schema`).
+const std::vector<Entry>& registry() {
+  static const std::vector<Entry> entries{
+      {"cg",
+       "Eigen conjugate gradients, diagonal (Jacobi) preconditioner",
+       {},
+       [](const LinearSolverConfig& c, const auto&) {
          return std::make_unique<EigenCgSolver>(c, EigenCgPreconditioner::kDiagonal);
        }},
-      {"iccg", "Eigen conjugate gradients, incomplete Cholesky preconditioner",
-       [](const LinearSolverConfig& c) {
-         return std::make_unique<EigenCgSolver>(c, EigenCgPreconditioner::kIncompleteCholesky);
+      {"iccg",
+       "Eigen conjugate gradients, incomplete Cholesky IC(0) preconditioner",
+       {{"initial_shift", Type::kNumber, 1e-3, 0.0, 1.0,
+         "Eigen IncompleteCholesky's first diagonal shift (Lin & More 1999), relative"}},
+       [](const LinearSolverConfig& c, const auto& value) {
+         return std::make_unique<EigenCgSolver>(c, EigenCgPreconditioner::kIncompleteCholesky,
+                                                value(0));
        }},
-      {"mic0", "conjugate gradients with modified incomplete Cholesky MIC(0) (Bridson)",
-       [](const LinearSolverConfig& c) { return std::make_unique<Mic0PcgSolver>(c); }},
-  }};
+      {"mic0",
+       "conjugate gradients with modified incomplete Cholesky MIC(0) (Bridson 2015, Sec. 5.4)",
+       {{"tuning", Type::kNumber, Mic0Params{}.tuning, 0.0, 1.0,
+         "tau: share of the dropped fill added back to the diagonal (0 = IC(0), 1 = full MIC)"},
+        {"safety", Type::kNumber, Mic0Params{}.safety, 0.0, 1.0,
+         "sigma: a pivot below safety * A_ii falls back to A_ii"},
+        {"blocks", Type::kInteger, static_cast<double>(Mic0Params{}.blocks), 1.0, 1024.0,
+         "independent row ranges of the factor (block Jacobi, one per thread)"}},
+       [](const LinearSolverConfig& c, const auto& value) {
+         return std::make_unique<Mic0PcgSolver>(
+             c, Mic0Params{.tuning = value(0), .safety = value(1),
+                           .blocks = static_cast<int>(value(2))});
+       }},
+      {"cholmod",
+       "SuiteSparse CHOLMOD sparse Cholesky, symbolic analysis reused while the pattern holds",
+       {{"supernodal", Type::kBool, CholmodParams{}.supernodal ? 1.0 : 0.0, 0.0, 1.0,
+         "supernodal factorisation (false: simplicial)"},
+        {"fixed_pattern", Type::kBool, CholmodParams{}.fixed_pattern ? 1.0 : 0.0, 0.0, 1.0,
+         "factor over every cell (or face) of the grid so one analysis serves every substep"}},
+       [](const LinearSolverConfig& c, const auto& value) {
+         return std::make_unique<CholmodSolver>(
+             c, CholmodParams{.supernodal = value(0) != 0.0, .fixed_pattern = value(1) != 0.0});
+       }},
+  };
   return entries;
+}
+
+const Entry* find(std::string_view name) {
+  for (const Entry& e : registry())
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+std::string join_names(const std::vector<std::string_view>& names) {
+  std::string out;
+  for (std::string_view n : names) out += (out.empty() ? "" : ", ") + std::string(n);
+  return out;
 }
 
 }  // namespace
@@ -43,17 +90,46 @@ std::vector<std::string_view> linear_solver_names() {
 }
 
 std::string_view linear_solver_summary(std::string_view name) {
-  for (const Entry& e : registry())
-    if (e.name == name) return e.summary;
-  return {};
+  const Entry* e = find(name);
+  return e ? e->summary : std::string_view{};
+}
+
+std::span<const SolverParameter> linear_solver_parameters(std::string_view name) {
+  const Entry* e = find(name);
+  if (e == nullptr) return {};
+  return e->parameters;
+}
+
+double solver_parameter(const LinearSolverConfig& config, std::string_view method,
+                        const SolverParameter& p) {
+  const auto it = config.parameters.find(std::string(method) + "." + std::string(p.name));
+  return it == config.parameters.end() ? p.default_value : it->second;
 }
 
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverConfig& config) {
-  for (const Entry& e : registry())
-    if (e.name == config.name) return e.make(config);
-  std::string valid;
-  for (const Entry& e : registry()) valid += (valid.empty() ? "" : ", ") + std::string(e.name);
-  throw InputError("unknown linear solver '" + config.name + "'; expected one of: " + valid);
+  const Entry* e = find(config.name);
+  if (e == nullptr)
+    throw InputError("unknown linear solver '" + config.name +
+                     "'; expected one of: " + join_names(linear_solver_names()));
+  // Every parameter entry must belong to a registered method and be one it declares.
+  for (const auto& [key, value] : config.parameters) {
+    const std::size_t dot = key.find('.');
+    const Entry* owner = dot == std::string::npos ? nullptr : find(key.substr(0, dot));
+    bool known = false;
+    std::vector<std::string_view> valid;
+    if (owner != nullptr)
+      for (const SolverParameter& p : owner->parameters) {
+        valid.push_back(p.name);
+        known = known || key.substr(dot + 1) == p.name;
+      }
+    if (!known)
+      throw InputError("unknown linear solver parameter '" + key + "'; expected " +
+                       (owner ? "one of: " + (valid.empty() ? std::string("(none)")
+                                                            : join_names(valid))
+                              : "METHOD.PARAMETER with METHOD one of: " +
+                                    join_names(linear_solver_names())));
+  }
+  return e->make(config, [&](int i) { return solver_parameter(config, e->name, e->parameters[i]); });
 }
 
 }  // namespace tide

@@ -124,8 +124,9 @@ double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
 
 }  // namespace
 
-SolveReport Mic0PcgSolver::solve_scaled(const SparseMatrix& a, const Eigen::VectorXd& b,
-                                        Eigen::VectorXd& x, double tolerance_scale) {
+SolveReport Mic0PcgSolver::solve_scaled(const SparseMatrix& a, const SystemLayout& /*layout*/,
+                                        const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                        double tolerance_scale) {
   SolveReport report;
   const double b_norm = std::sqrt(dot(b, b));
   if (b_norm == 0.0) {

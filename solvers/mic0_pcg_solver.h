@@ -39,7 +39,8 @@ class Mic0PcgSolver final : public LinearSolver {
   std::string_view name() const override { return "mic0"; }
 
  protected:
-  SolveReport solve_scaled(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+  SolveReport solve_scaled(const SparseMatrix& a, const SystemLayout& layout,
+                           const Eigen::VectorXd& b, Eigen::VectorXd& x,
                            double tolerance_scale) override;
 
  private:

@@ -114,6 +114,15 @@ PressureSystem assemble_fluid_laplacian(const Grid& grid, const SolidGeometry& s
   });
 }
 
+SystemLayout pressure_layout(const Grid& grid, const SolidGeometry& solids,
+                             const PressureSystem& sys) {
+  return SystemLayout{.location = UnknownLocation::kCells,
+                      .grid = &grid,
+                      .row_element = sys.row_cell,
+                      .face_open_fraction = &solids.face_fluid_fraction,
+                      .pinned_rows = sys.pinned_rows};
+}
+
 void make_rhs_consistent(PressureSystem& sys) {
   // A closed component's equations sum to zero: make the right-hand side consistent (round-off
   // in the fluxes would otherwise leave it slightly outside the range), then pin.
@@ -212,15 +221,17 @@ ProjectionStats project_pressure(const Grid& grid, const SolidGeometry& solids,
   const Index n = static_cast<Index>(sys.row_cell.size());
   stats.unknowns = n;
 
-  Eigen::VectorXd p(n);
-  for (Index row = 0; row < n; ++row) p[row] = cell_pressure[sys.row_cell[row]];
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(n);
+  if (params.warm_start)
+    for (Index row = 0; row < n; ++row) p[row] = cell_pressure[sys.row_cell[row]];
   for (Index row : sys.pinned_rows) p[row] = 0.0;
   // A pinned row's equation is dropped; its residual is minus the sum of the others', up to
   // sqrt(n) ||r||. Asking for ||r|| <= tol ||b|| / sqrt(n) keeps every cell's divergence within
   // the bound stated in the header, the pinned one included.
   const double scale =
       sys.pinned_rows.empty() ? 1.0 : 1.0 / std::sqrt(static_cast<double>(std::max<Index>(n, 1)));
-  if (n > 0) stats.solve = solver.solve(sys.matrix, sys.rhs, p, scale);
+  if (n > 0)
+    stats.solve = solver.solve(sys.matrix, pressure_layout(grid, solids, sys), sys.rhs, p, scale);
 
   cell_pressure.setZero(grid.num_cells());
   for (Index row = 0; row < n; ++row) cell_pressure[sys.row_cell[row]] = p[row];

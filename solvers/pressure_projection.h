@@ -32,6 +32,8 @@ namespace tide {
 struct ProjectionParams {
   double density = 1000.0;             // [kg/m^3]
   double min_surface_fraction = 0.01;  // lower clamp of theta
+  // Start the solve from cell_pressure (the last substep's pressure) rather than 0.
+  bool warm_start = true;
 };
 
 struct PressureSystem {
@@ -60,6 +62,11 @@ PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& s
 PressureSystem assemble_fluid_laplacian(const Grid& grid, const SolidGeometry& solids,
                                         const CellField& liquid_phi, double min_surface_fraction);
 
+// Where the system's unknowns live (cells), for solvers that use the grid (SystemLayout). The
+// result views `system` and `solids`: keep both alive while it is used.
+SystemLayout pressure_layout(const Grid& grid, const SolidGeometry& solids,
+                             const PressureSystem& system);
+
 // Projects the right-hand side of every closed (all-Neumann) component to zero mean and zeroes
 // it at the pinned rows, so the singular system is consistent.
 void make_rhs_consistent(PressureSystem& system);
@@ -77,7 +84,7 @@ double max_fluid_divergence(const Grid& grid, const SolidGeometry& solids,
                             const CellField& liquid_phi, const FaceField& face_velocity);
 
 // Projects face_velocity (in/out). cell_pressure: warm start on entry (values in cells that were
-// fluid), the new pressure on exit (0 outside the fluid). face_valid (out): 1 where the velocity
+// fluid; ignored unless params.warm_start), the new pressure on exit (0 outside the fluid). face_valid (out): 1 where the velocity
 // is known after projection.
 ProjectionStats project_pressure(const Grid& grid, const SolidGeometry& solids,
                                  const CellField& liquid_phi, double dt,

@@ -1,6 +1,7 @@
 #pragma once
 // Plain parameter structs of a simulation step. Defaults live here, not in the config parser.
 
+#include <map>
 #include <string>
 
 #include "core/types.h"
@@ -39,6 +40,13 @@ struct LinearSolverConfig {
   double tolerance = 1e-6;
   int max_iterations = 1000;
   NonConvergencePolicy on_nonconvergence = NonConvergencePolicy::kWarn;
+  // Start from the previous solution (pressure: last substep's cell pressure; viscosity: the
+  // explicit velocity) instead of 0. Measured in the README ("Warm start").
+  bool warm_start = true;
+  // Per-method parameters, "method.parameter" -> value (e.g. "mic0.tuning"); an absent entry
+  // keeps the default the registry declares (linear_solver_parameters()). Integers and
+  // booleans (0 / 1) are stored as doubles; the config reader has checked type and range.
+  std::map<std::string, double> parameters{};
 };
 
 struct StepParams {

@@ -92,14 +92,24 @@ ViscositySystem assemble_viscosity_system(const Grid& grid, const SolidGeometry&
   });
 }
 
+SystemLayout viscosity_layout(const Grid& grid, const SolidGeometry& solids,
+                              const ViscositySystem& sys) {
+  return SystemLayout{.location = UnknownLocation::kFaces,
+                      .grid = &grid,
+                      .row_element = sys.row_face,
+                      .face_open_fraction = &solids.face_fluid_fraction};
+}
+
 SolveReport apply_viscosity(const Grid& grid, const SolidGeometry& solids, const CellField& phi,
                             double dt, const ViscosityParams& params, LinearSolver& solver,
                             FaceField& u) {
   if (params.viscosity <= 0.0) return {};
   const ViscositySystem sys = assemble_viscosity_system(grid, solids, phi, u, dt, params);
   if (sys.row_face.empty()) return {};
-  Eigen::VectorXd x = sys.rhs;  // the explicit velocity is a good first guess
-  const SolveReport report = solver.solve(sys.matrix, sys.rhs, x);
+  // The explicit velocity is a good first guess.
+  Eigen::VectorXd x = params.warm_start ? sys.rhs : Eigen::VectorXd::Zero(sys.rhs.size());
+  const SolveReport report =
+      solver.solve(sys.matrix, viscosity_layout(grid, solids, sys), sys.rhs, x);
   for (std::size_t row = 0; row < sys.row_face.size(); ++row) u[sys.row_face[row]] = x[row];
   return report;
 }

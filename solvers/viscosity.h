@@ -23,6 +23,8 @@ struct ViscosityParams {
   double viscosity = 0.0;  // dynamic mu [Pa*s]
   double density = 1000.0;  // [kg/m^3]
   bool no_slip_walls = false;
+  // Start the solve from the explicit velocity (the right-hand side) rather than 0.
+  bool warm_start = true;
 };
 
 struct ViscositySystem {
@@ -35,6 +37,11 @@ ViscositySystem assemble_viscosity_system(const Grid& grid, const SolidGeometry&
                                           const CellField& liquid_phi,
                                           const FaceField& face_velocity, double dt,
                                           const ViscosityParams& params);
+
+// Where the system's unknowns live (faces), for solvers that use the grid. Views `system` and
+// `solids`.
+SystemLayout viscosity_layout(const Grid& grid, const SolidGeometry& solids,
+                              const ViscositySystem& system);
 
 SolveReport apply_viscosity(const Grid& grid, const SolidGeometry& solids,
                             const CellField& liquid_phi, double dt, const ViscosityParams& params,

@@ -190,8 +190,21 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmd_run(args);
     if (cmd == "bench") return cmd_bench(args);
     if (cmd == "solvers") {
-      for (std::string_view name : tide::linear_solver_names())
-        std::cout << name << "\t" << tide::linear_solver_summary(name) << "\n";
+      // One line each: name, summary, and the parameters (scene keys solver.*.NAME.PARAMETER)
+      // with their defaults.
+      for (std::string_view name : tide::linear_solver_names()) {
+        std::cout << name << "\t" << tide::linear_solver_summary(name);
+        const auto parameters = tide::linear_solver_parameters(name);
+        for (std::size_t i = 0; i < parameters.size(); ++i) {
+          const tide::SolverParameter& p = parameters[i];
+          std::cout << (i == 0 ? "; parameters: " : ", ") << p.name << " = ";
+          if (p.type == tide::SolverParameterType::kBool)
+            std::cout << (p.default_value != 0.0 ? "true" : "false");
+          else
+            std::cout << p.default_value;
+        }
+        std::cout << "\n";
+      }
       return 0;
     }
     if (cmd == "grids") {

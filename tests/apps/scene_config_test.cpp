@@ -4,6 +4,8 @@
 #include "apps/scene_config.h"
 
 #include <gtest/gtest.h>
+
+#include <map>
 #include <unistd.h>
 
 #include <cmath>
@@ -95,6 +97,8 @@ void expect_same_solver(const LinearSolverConfig& a, const LinearSolverConfig& b
   EXPECT_EQ(a.tolerance, b.tolerance);
   EXPECT_EQ(a.max_iterations, b.max_iterations);
   EXPECT_EQ(a.on_nonconvergence, b.on_nonconvergence);
+  EXPECT_EQ(a.warm_start, b.warm_start);
+  EXPECT_EQ(a.parameters, b.parameters);
 }
 
 // Every field except `source`, exactly.
@@ -412,6 +416,40 @@ TEST_F(SceneConfigTest, UnknownKeySuggestsTheNearestValidKey) {
                "solver.pressure.tolerence", "unknown key; did you mean 'tolerance'?");
   expect_error("fluid:\n  densty: 1.0\n", 2, "fluid.densty", "did you mean 'density'?");
   expect_error("frobnicate: 1\n", 1, "frobnicate", "unknown key; expected one of: domain,");
+}
+
+TEST_F(SceneConfigTest, PerMethodSolverParametersNestUnderTheMethod) {
+  // Read into config.parameters["method.name"]; the resolved YAML writes every declared
+  // parameter of every method and reads back to the same values.
+  const SceneConfig c = load_scene_config(write(
+      "solver:\n  pressure:\n    linear_solver: cholmod\n    warm_start: false\n"
+      "    mic0: {tuning: 0.9, blocks: 2}\n    cholmod: {fixed_pattern: true}\n"));
+  EXPECT_FALSE(c.step.pressure_solver.warm_start);
+  EXPECT_TRUE(c.step.viscosity_solver.warm_start);
+  const std::map<std::string, double> want{
+      {"mic0.tuning", 0.9}, {"mic0.blocks", 2.0}, {"cholmod.fixed_pattern", 1.0}};
+  EXPECT_EQ(c.step.pressure_solver.parameters, want);
+  const std::string yaml = resolved_scene_yaml(c);
+  EXPECT_NE(yaml.find("      tuning: 0.9\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("      safety: 0.25\n"), std::string::npos) << yaml;  // the default, written
+  const SceneConfig again = load_scene_config(write(yaml, "resolved.yaml"));
+  EXPECT_EQ(again.step.pressure_solver.parameters.at("mic0.tuning"), 0.9);
+  EXPECT_EQ(again.step.pressure_solver.parameters.at("cholmod.fixed_pattern"), 1.0);
+  EXPECT_EQ(again.step.pressure_solver.parameters.at("mic0.safety"), 0.25);
+}
+
+TEST_F(SceneConfigTest, UnknownOrBadSolverParametersNameTheKeyAndTheValidOnes) {
+  expect_error("solver:\n  pressure:\n    mic0:\n      tunning: 0.9\n", 4,
+               "solver.pressure.mic0.tunning", "(expected one of: tuning, safety, blocks)");
+  expect_error("solver:\n  viscosity:\n    cholmod: {ordering: amd}\n", 3,
+               "solver.viscosity.cholmod.ordering",
+               "unknown key; expected one of: supernodal, fixed_pattern");
+  expect_error("solver:\n  pressure:\n    mic0: {tuning: 1.5}\n", 3, "solver.pressure.mic0.tuning",
+               "expected a number in [0.0, 1.0]");
+  expect_error("solver:\n  pressure:\n    mic0: {blocks: 0.5}\n", 3, "solver.pressure.mic0.blocks",
+               "expected an integer");
+  expect_error("solver:\n  pressure:\n    cholmod: {supernodal: 1}\n", 3,
+               "solver.pressure.cholmod.supernodal", "expected true or false");
 }
 
 TEST_F(SceneConfigTest, DuplicateKey) {

@@ -26,9 +26,14 @@
 #include "solvers/pressure_projection.h"
 #include "transfer/particle_bins.h"
 #include "transfer/particles_to_faces.h"
+#include "solvers/solver_test_util.h"
 
 namespace tide {
 namespace {
+
+using testing::phi_of;
+using testing::pool_and_drop;
+using testing::random_face_field;
 
 const Box2 kUnit{Vec2(0.0, 0.0), Vec2(1.0, 1.0)};
 constexpr double kDt = 0.01;
@@ -41,25 +46,8 @@ std::unique_ptr<LinearSolver> solver(std::string_view name, double tolerance,
                                                .max_iterations = max_iterations});
 }
 
-CellField phi_of(const Grid& grid, const Shape& liquid) {
-  CellField phi(grid.num_cells());
-  for (CellId c = 0; c < grid.num_cells(); ++c) phi[c] = liquid.signed_distance(grid.cell_center(c));
-  return phi;
-}
 
-// A pool whose surface is not grid-aligned plus a drop above it.
-Shape pool_and_drop() {
-  return Shape::union_of({Shape::box(Vec2(-1.0, -1.0), Vec2(2.0, 0.41)),
-                          Shape::circle(Vec2(0.35, 0.72), 0.14)});
-}
 
-FaceField random_face_field(const Grid& grid, std::uint32_t seed, double scale = 1.0) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> v(-scale, scale);
-  FaceField u(grid.num_faces());
-  for (FaceId f = 0; f < grid.num_faces(); ++f) u[f] = v(rng);
-  return u;
-}
 
 double min_cell_volume(const Grid& grid) {
   double v = 1e300;

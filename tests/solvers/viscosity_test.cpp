@@ -11,9 +11,12 @@
 #include "grids/solid_geometry.h"
 #include "solvers/linear_solver_registry.h"
 #include "solvers/viscosity.h"
+#include "solvers/solver_test_util.h"
 
 namespace tide {
 namespace {
+
+using testing::phi_of;
 
 const Box2 kUnit{Vec2(0.0, 0.0), Vec2(1.0, 1.0)};
 
@@ -22,11 +25,6 @@ std::unique_ptr<LinearSolver> solver(double tolerance) {
       LinearSolverConfig{.name = "cg", .tolerance = tolerance, .max_iterations = 5000});
 }
 
-CellField phi_of(const Grid& grid, const Shape& liquid) {
-  CellField phi(grid.num_cells());
-  for (CellId c = 0; c < grid.num_cells(); ++c) phi[c] = liquid.signed_distance(grid.cell_center(c));
-  return phi;
-}
 
 // Liquid in the cells with i in [i0, i1], j in [j0, j1] (phi -1 there, +1 elsewhere).
 CellField block_phi(const MacGrid& grid, Index i0, Index i1, Index j0, Index j1) {

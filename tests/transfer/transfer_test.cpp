@@ -21,6 +21,7 @@
 #include "transfer/faces_to_particles.h"
 #include "transfer/particle_bins.h"
 #include "transfer/particles_to_faces.h"
+#include "solvers/solver_test_util.h"
 
 namespace tide {
 namespace {
@@ -42,19 +43,17 @@ Vec2 linear_velocity(const Vec2& x) {
 
 using tide::testing::sample_on_faces;
 
+// Velocities up to 3 m/s on every face.
+FaceField random_face_field(const Grid& grid, std::uint32_t seed) {
+  return testing::random_face_field(grid, seed, 3.0);
+}
+
 void randomize_velocities(Particles& p, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> v(-2.0, 2.0);
   for (Vec2& vel : p.velocity) vel = Vec2(v(rng), v(rng));
 }
 
-FaceField random_face_field(const Grid& grid, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> v(-3.0, 3.0);
-  FaceField u(grid.num_faces());
-  for (FaceId f = 0; f < grid.num_faces(); ++f) u[f] = v(rng);
-  return u;
-}
 
 bool bitwise_equal(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return a.size() == b.size() &&
