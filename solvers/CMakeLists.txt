@@ -9,6 +9,7 @@ add_library(tide_solvers
   eigen_cg_solver.cpp
   mic0_pcg_solver.cpp
   cholmod_solver.cpp
+  mgpcg_solver.cpp
   liquid_level_set.cpp
   body_force.cpp
   viscosity.cpp

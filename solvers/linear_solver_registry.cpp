@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "solvers/cholmod_solver.h"
 #include "solvers/eigen_cg_solver.h"
+#include "solvers/mgpcg_solver.h"
 #include "solvers/mic0_pcg_solver.h"
 
 namespace tide {
@@ -64,6 +65,23 @@ const std::vector<Entry>& registry() {
        [](const LinearSolverConfig& c, const auto& value) {
          return std::make_unique<CholmodSolver>(
              c, CholmodParams{.supernodal = value(0) != 0.0, .fixed_pattern = value(1) != 0.0});
+       }},
+      {"mgpcg",
+       "multigrid-preconditioned CG on the MAC lattice (McAdams, Sifakis & Teran 2010)",
+       {{"smoothing_sweeps", Type::kInteger, static_cast<double>(MgpcgParams{}.smoothing_sweeps),
+         1.0, 16.0, "red-black Gauss-Seidel sweeps per level before and after the coarse grid"},
+        {"boundary_sweeps", Type::kInteger, static_cast<double>(MgpcgParams{}.boundary_sweeps),
+         0.0, 16.0, "extra Gauss-Seidel sweeps over the band near the surface and solids"},
+        {"boundary_width", Type::kInteger, static_cast<double>(MgpcgParams{}.boundary_width),
+         0.0, 8.0, "width of that band [cells]"},
+        {"coarsest_size", Type::kInteger, static_cast<double>(MgpcgParams{}.coarsest_size), 2.0,
+         256.0, "coarsen until both lattice sides are at most this; solved directly there"}},
+       [](const LinearSolverConfig& c, const auto& value) {
+         return std::make_unique<MgpcgSolver>(
+             c, MgpcgParams{.smoothing_sweeps = static_cast<int>(value(0)),
+                            .boundary_sweeps = static_cast<int>(value(1)),
+                            .boundary_width = static_cast<int>(value(2)),
+                            .coarsest_size = static_cast<int>(value(3))});
        }},
   };
   return entries;

@@ -98,7 +98,11 @@ void expect_same_solver(const LinearSolverConfig& a, const LinearSolverConfig& b
   EXPECT_EQ(a.max_iterations, b.max_iterations);
   EXPECT_EQ(a.on_nonconvergence, b.on_nonconvergence);
   EXPECT_EQ(a.warm_start, b.warm_start);
-  EXPECT_EQ(a.parameters, b.parameters);
+  // Absent parameter entries mean the default: compare the values in effect.
+  for (std::string_view method : linear_solver_names())
+    for (const SolverParameter& p : linear_solver_parameters(method))
+      EXPECT_EQ(solver_parameter(a, method, p), solver_parameter(b, method, p))
+          << method << "." << p.name;
 }
 
 // Every field except `source`, exactly.

@@ -441,7 +441,7 @@ TEST(LinearSolvers, EverySolverSolvesARealPressureMatrixToItsToleranceAndAllAgre
     auto s = solver(name, tol);
     EXPECT_EQ(s->name(), name);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-    const SolveReport report = s->solve(sys.matrix, b, x);
+    const SolveReport report = s->solve(sys.matrix, pressure_layout(grid, solids, sys), b, x);
     EXPECT_TRUE(report.converged);
     EXPECT_GT(report.iterations, 0);
     EXPECT_LE(report.residual, tol);
@@ -453,7 +453,8 @@ TEST(LinearSolvers, EverySolverSolvesARealPressureMatrixToItsToleranceAndAllAgre
     solutions.push_back(x);
     // A zero right-hand side gives exactly zero, whatever the guess.
     Eigen::VectorXd z = Eigen::VectorXd::Ones(n);
-    const SolveReport zr = s->solve(sys.matrix, Eigen::VectorXd::Zero(n), z);
+    const SolveReport zr =
+        s->solve(sys.matrix, pressure_layout(grid, solids, sys), Eigen::VectorXd::Zero(n), z);
     EXPECT_TRUE(zr.converged);
     EXPECT_EQ(z.cwiseAbs().maxCoeff(), 0.0);
   }
