@@ -24,16 +24,18 @@ PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
   PressureSystem sys;
   const Index cells = grid.num_cells();
   const FaceField& w = solids.face_fluid_fraction;
-  sys.cell_row.assign(cells, -1);
-  for (CellId c = 0; c < cells; ++c) {
-    if (liquid_phi[c] >= 0.0) continue;
-    bool open = false;
-    for (const CellFace& cf : grid.cell_faces(c)) open = open || w[cf.face] > 0.0;
-    if (!open) continue;
-    sys.cell_row[c] = static_cast<Index>(sys.row_cell.size());
-    sys.row_cell.push_back(c);
-  }
+  // Unknowns: fluid cells with an open face, in increasing cell id.
+  sys.row_cell = parallel_collect<CellId>(static_cast<std::size_t>(cells), [&](std::size_t ci) {
+    const CellId c = static_cast<CellId>(ci);
+    if (liquid_phi[c] >= 0.0) return false;
+    for (const CellFace& cf : grid.cell_faces(c))
+      if (w[cf.face] > 0.0) return true;
+    return false;
+  });
   const Index n = static_cast<Index>(sys.row_cell.size());
+  sys.cell_row.assign(cells, -1);
+  parallel_for(static_cast<std::size_t>(n),
+               [&](std::size_t row) { sys.cell_row[sys.row_cell[row]] = static_cast<Index>(row); });
   sys.rhs.setZero(n);
 
   // Connected components of the fluid through open faces; note which ones touch air.
@@ -74,11 +76,9 @@ PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
     }
 
   // Rows in increasing cell order.
-  CsrBuilder csr(n);
-  for (Index row = 0; row < n; ++row) {
+  sys.matrix = build_csr_parallel(n, [&](Index row, CsrBuilder::RowEntries& entries) {
     const CellId c = sys.row_cell[row];
     const bool pinned = pin_of_component[component[row]] == row;
-    std::array<std::pair<Index, double>, CsrBuilder::kMaxRowEntries> entries;
     int count = 0;
     double diagonal = 0.0;
     for (const CellFace& cf : grid.cell_faces(c)) {
@@ -98,9 +98,8 @@ PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
     }
     if (pinned) diagonal = 1.0;
     entries[count++] = {row, diagonal};
-    csr.add_row(entries, count);
-  }
-  sys.matrix = csr.finish();
+    return count;
+  });
   return sys;
 }
 
