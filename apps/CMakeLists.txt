@@ -5,6 +5,7 @@ add_library(tide_app
   simulation.cpp
   run_scene.cpp
   bench.cpp
+  bench_solvers.cpp
   system_capture.cpp
 )
 target_link_libraries(tide_app PUBLIC tide_solvers PRIVATE yaml-cpp)

@@ -34,19 +34,28 @@ struct Level {
   // Coarsening inputs: labels, face coefficients towards +x / +y, unbalanced diagonal part.
   std::vector<std::uint8_t> label;
   std::vector<double> edge_x, edge_y, excess;
+  std::vector<double> parent_extra;  // see set_parent_extra()
   std::vector<Index> band;  // active sites near a non-interior one, in lexicographic order
   std::vector<double> x, b, r;
+  std::vector<std::uint8_t> near_row, near;  // scratch of find_band
 
   Index at(Index i, Index j) const { return (i + 1) + (j + 1) * stride; }
+  // Sizes the arrays for cells_x x cells_y and zeroes them; the storage of the last solve is
+  // kept when the size is the same (a simulation's every substep), so no pages are touched anew.
   void resize(Index cells_x, Index cells_y) {
     nx = cells_x;
     ny = cells_y;
     stride = nx + 3;
     const std::size_t n = static_cast<std::size_t>(stride) * (ny + 3);
-    for (auto* v : {&diag, &inv_diag, &east, &north, &edge_x, &edge_y, &excess, &x, &b, &r})
-      v->assign(n, 0.0);
-    active.assign(n, 0);
-    label.assign(n, kExterior);
+    for (auto* v : {&diag, &inv_diag, &east, &north, &edge_x, &edge_y, &excess, &parent_extra, &x,
+                    &b, &r}) {
+      if (v->size() == n) std::fill(v->begin(), v->end(), 0.0);
+      else v->assign(n, 0.0);
+    }
+    for (auto* v : {&active, &label, &near_row, &near}) {
+      if (v->size() == n) std::fill(v->begin(), v->end(), std::uint8_t{0});
+      else v->assign(n, 0);
+    }
     band.clear();
   }
   std::size_t rows_per_task() const {
@@ -117,7 +126,6 @@ struct Level {
   void find_band(int width) {
     band.clear();
     if (width <= 0) return;
-    std::vector<std::uint8_t> near_row(active.size(), 0), near(active.size(), 0);
     auto non_interior = [&](Index i, Index j) {
       return i < 0 || j < 0 || i >= nx || j >= ny || label[at(i, j)] != kInterior;
     };
@@ -139,7 +147,8 @@ struct Level {
 }  // namespace
 
 struct MgpcgSolver::Lattice {
-  std::vector<Level> levels;
+  std::vector<Level> levels;  // storage; the hierarchy is levels[0 .. used)
+  std::size_t used = 0;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse;
   std::vector<Index> coarse_sites;  // active sites of the coarsest level, in order
 
@@ -155,29 +164,29 @@ namespace {
 // one. A coarse neighbour that is exterior (solid or outside the domain: Neumann) contributes
 // the parent's value instead, so the correction is extended constantly across a Neumann wall
 // rather than pulled to 0 there (which would be a Dirichlet condition); Dirichlet neighbours
-// contribute their 0. Restriction R is exactly P^T (the same weights, gathered per coarse cell).
-struct Prolongation {
-  Index parent, side_x, side_y, diagonal;  // coarse sites
-  double w_parent, w_side_x, w_side_y, w_diagonal;
-};
+// contribute their 0. The weights moved to the parent are fine.parent_extra (set by coarsen()
+// once the coarse labels are known); non-interior coarse values are 0, so the fixed weights
+// serve everywhere else. Restriction R is exactly P^T.
+constexpr double kW[4] = {0.25, 0.75, 0.75, 0.25};  // 1D weights of the coarse cell's footprint
 
-Prolongation prolongation_of(const Level& coarse, Index i, Index j) {
-  const Index ci = i >> 1, cj = j >> 1;
-  const Index oi = (i & 1) ? ci + 1 : ci - 1;  // the other coarse neighbour along x
-  const Index oj = (j & 1) ? cj + 1 : cj - 1;
-  Prolongation p{coarse.at(ci, cj), coarse.at(oi, cj), coarse.at(ci, oj), coarse.at(oi, oj),
-                 0.5625, 0.1875, 0.1875, 0.0625};
-  for (auto [site, w] : {std::pair{p.side_x, &p.w_side_x}, std::pair{p.side_y, &p.w_side_y},
-                         std::pair{p.diagonal, &p.w_diagonal}})
-    if (coarse.label[site] == kExterior) {
-      p.w_parent += *w;
-      *w = 0.0;
-    }
-  return p;
+// fine.parent_extra: the prolongation weight of exterior coarse neighbours, moved to the parent.
+void set_parent_extra(const Level& coarse, Level& fine) {
+  fine.for_each_site([&](Index i, Index j, Index k) {
+    fine.parent_extra[k] = 0.0;
+    if (!fine.active[k]) return;
+    const Index ci = i >> 1, cj = j >> 1;
+    const Index oi = (i & 1) ? ci + 1 : ci - 1;  // the other coarse neighbour along x
+    const Index oj = (j & 1) ? cj + 1 : cj - 1;
+    double extra = 0.0;
+    if (coarse.label[coarse.at(oi, cj)] == kExterior) extra += 0.1875;
+    if (coarse.label[coarse.at(ci, oj)] == kExterior) extra += 0.1875;
+    if (coarse.label[coarse.at(oi, oj)] == kExterior) extra += 0.0625;
+    fine.parent_extra[k] = extra;
+  });
 }
 
-// coarse b = R fine r = P^T r: every fine cell within the 4 x 4 footprint of coarse (i, j) adds
-// its residual times the weight its prolongation gives (i, j).
+// coarse b = R fine r = P^T r: the 4 x 4 footprint with weights kW x kW, plus the children's
+// moved weights.
 void restrict_residual(const Level& fine, Level& coarse) {
   coarse.for_each_site([&](Index i, Index j, Index k) {
     if (!coarse.active[k]) {
@@ -185,16 +194,15 @@ void restrict_residual(const Level& fine, Level& coarse) {
       return;
     }
     double sum = 0.0;
-    for (Index fj = 2 * j - 1; fj <= 2 * j + 2; ++fj)
-      for (Index fi = 2 * i - 1; fi <= 2 * i + 2; ++fi) {
-        if (fi < 0 || fj < 0 || fi >= fine.nx || fj >= fine.ny) continue;
-        const Index f = fine.at(fi, fj);
-        if (!fine.active[f]) continue;
-        const Prolongation p = prolongation_of(coarse, fi, fj);
-        const double w = (p.parent == k ? p.w_parent : 0.0) + (p.side_x == k ? p.w_side_x : 0.0) +
-                         (p.side_y == k ? p.w_side_y : 0.0) +
-                         (p.diagonal == k ? p.w_diagonal : 0.0);
-        sum += w * fine.r[f];
+    for (int dj = 0; dj < 4; ++dj) {
+      const Index row = fine.at(2 * i - 1, 2 * j - 1 + dj);
+      sum += kW[dj] * (kW[0] * fine.r[row] + kW[1] * fine.r[row + 1] + kW[2] * fine.r[row + 2] +
+                       kW[3] * fine.r[row + 3]);
+    }
+    for (Index dj = 0; dj < 2; ++dj)
+      for (Index di = 0; di < 2; ++di) {
+        const Index f = fine.at(2 * i + di, 2 * j + dj);
+        sum += fine.parent_extra[f] * fine.r[f];
       }
     coarse.b[k] = sum;
   });
@@ -204,9 +212,12 @@ void restrict_residual(const Level& fine, Level& coarse) {
 void prolong_add(const Level& coarse, Level& fine) {
   fine.for_each_site([&](Index i, Index j, Index k) {
     if (!fine.active[k]) return;
-    const Prolongation p = prolongation_of(coarse, i, j);
-    fine.x[k] += p.w_parent * coarse.x[p.parent] + p.w_side_x * coarse.x[p.side_x] +
-                 p.w_side_y * coarse.x[p.side_y] + p.w_diagonal * coarse.x[p.diagonal];
+    const Index ci = i >> 1, cj = j >> 1;
+    const Index oi = (i & 1) ? ci + 1 : ci - 1;
+    const Index oj = (j & 1) ? cj + 1 : cj - 1;
+    const double parent = coarse.x[coarse.at(ci, cj)];
+    fine.x[k] += (0.5625 + fine.parent_extra[k]) * parent + 0.1875 * coarse.x[coarse.at(oi, cj)] +
+                 0.1875 * coarse.x[coarse.at(ci, oj)] + 0.0625 * coarse.x[coarse.at(oi, oj)];
   });
 }
 
@@ -214,9 +225,10 @@ void prolong_add(const Level& coarse, Level& fine) {
 
 void MgpcgSolver::Lattice::coarsen(const MgpcgParams& params) {
   levels.front().find_band(params.boundary_width);
-  while (std::max(levels.back().nx, levels.back().ny) > params.coarsest_size) {
-    const Level& fine = levels.back();
-    Level coarse;
+  while (std::max(levels[used - 1].nx, levels[used - 1].ny) > params.coarsest_size) {
+    if (levels.size() == used) levels.emplace_back();
+    const Level& fine = levels[used - 1];
+    Level& coarse = levels[used];
     coarse.resize((fine.nx + 1) / 2, (fine.ny + 1) / 2);
     coarse.for_each_site([&](Index i, Index j, Index k) {
       std::uint8_t label = kExterior;
@@ -238,13 +250,14 @@ void MgpcgSolver::Lattice::coarsen(const MgpcgParams& params) {
     });
     coarse.operator_from_labels();
     coarse.find_band(params.boundary_width);
-    levels.push_back(std::move(coarse));
+    set_parent_extra(coarse, levels[used - 1]);
+    ++used;
   }
   factor_coarsest();
 }
 
 void MgpcgSolver::Lattice::factor_coarsest() {
-  const Level& c = levels.back();
+  const Level& c = levels[used - 1];
   coarse_sites.clear();
   std::vector<Index> index(c.active.size(), -1);
   for (Index j = 0; j < c.ny; ++j)
@@ -274,7 +287,7 @@ void MgpcgSolver::Lattice::factor_coarsest() {
 
 void MgpcgSolver::Lattice::vcycle(std::size_t l, const MgpcgParams& params) {
   Level& level = levels[l];
-  if (l + 1 == levels.size()) {  // coarsest: exact
+  if (l + 1 == used) {  // coarsest: exact
     std::fill(level.x.begin(), level.x.end(), 0.0);
     if (coarse_sites.empty()) return;
     Eigen::VectorXd rhs(coarse_sites.size());
@@ -313,7 +326,7 @@ MgpcgSolver::~MgpcgSolver() = default;
 
 int MgpcgSolver::levels() const {
   int most = 0;
-  for (const auto& lattice : lattices_) most = std::max(most, static_cast<int>(lattice->levels.size()));
+  for (const auto& lattice : lattices_) most = std::max(most, static_cast<int>(lattice->used));
   return most;
 }
 
@@ -338,7 +351,8 @@ void MgpcgSolver::build(const SparseMatrix& a, const SystemLayout& layout) {
   lattices_.resize(count);
   for (int q = 0; q < count; ++q) {
     if (!lattices_[q]) lattices_[q] = std::make_unique<Lattice>();
-    lattices_[q]->levels.resize(1);
+    if (lattices_[q]->levels.empty()) lattices_[q]->levels.emplace_back();
+    lattices_[q]->used = 1;
     Level& fine = lattices_[q]->levels[0];
     if (cells) fine.resize(nx, ny);
     else if (q == 0) fine.resize(nx + 1, ny);

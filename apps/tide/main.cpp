@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apps/bench.h"
+#include "apps/bench_solvers.h"
 #include "apps/run_scene.h"
 #include "apps/scene_config.h"
 #include "core/error.h"
@@ -28,6 +29,7 @@ usage:
   tide run SCENE.yaml [options]     run a scene and write its output directory
   tide run --schema                 print every scene key with type, unit and default
   tide bench SCENE.yaml [options]   time a scene at several thread counts, per stage
+  tide bench-solvers [options]      time every linear solver on dam-break and tank systems
   tide solvers                      list the registered linear solvers
   tide grids                        list the registered grid types
   tide CMD --help                   the options of CMD
@@ -63,6 +65,36 @@ options:
   --set KEY=VALUE         override a scene key (repeatable)
   --json FILE             also write the results as JSON
 )";
+
+constexpr const char* kBenchSolversHelp = R"(usage: tide bench-solvers [options]
+
+Times every registered linear solver (or those of --solvers) on two pressure systems per size:
+the dam break of configs/dam_break.yaml at t = 0.5 s (its 200^2 level set and velocity
+interpolated onto the size, plus a gravity substep) and a tank full to 95% of its height with
+the right-hand side of a random velocity field. Each solver solves each system twice from a
+zero guess; printed: iterations, the first call's setup ms (a new sparsity pattern: CHOLMOD's
+symbolic analysis, first use of work arrays), then setup ms, solve ms and the final relative
+residual of the second call (the steady state of a running simulation).
+
+options:
+  --sizes LIST            cells per side, comma-separated (default 200,512,1024)
+  --solvers LIST          solver names, comma-separated (default: all registered)
+  --tolerance T           relative residual (default 1e-6)
+  --threads N             worker threads, 0 = all cores (default 0)
+  --source DIR            where configs/ is (default: the working directory)
+)";
+
+// "a,b,c" -> {"a", "b", "c"}.
+std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    items.push_back(list.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return items;
+}
 
 int parse_int(std::string_view flag, std::string_view text, int min_value) {
   int value = 0;
@@ -134,6 +166,49 @@ int cmd_run(Args& args) {
   return 0;
 }
 
+double parse_positive(std::string_view flag, const std::string& text) {
+  std::size_t end = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &end);
+  } catch (const std::exception&) {
+    end = 0;
+  }
+  if (end != text.size() || !(v > 0.0 && v < 1.0))
+    throw InputError(std::string(flag) + " " + text + ": expected a number in (0, 1)");
+  return v;
+}
+
+int cmd_bench_solvers(Args& args) {
+  tide::BenchSolversOptions options;
+  while (!args.done()) {
+    const std::string a = args.words[args.next++];
+    if (a == "--help" || a == "-h") {
+      std::cout << kBenchSolversHelp;
+      return 0;
+    } else if (a == "--sizes") {
+      options.sizes.clear();
+      for (const std::string& s : split_list(args.take_value(a)))
+        options.sizes.push_back(parse_int(a, s, 2));
+    } else if (a == "--solvers") {
+      options.solvers = split_list(args.take_value(a));
+      for (const std::string& s : options.solvers)
+        if (tide::linear_solver_summary(s).empty())
+          throw InputError(a + ": unknown linear solver '" + s + "' (see tide solvers)");
+    } else if (a == "--tolerance") {
+      options.tolerance = parse_positive(a, args.take_value(a));
+    } else if (a == "--threads") {
+      options.threads = parse_int(a, args.take_value(a), 0);
+    } else if (a == "--source") {
+      options.source_dir = args.take_value(a);
+    } else {
+      throw InputError("tide bench-solvers: unknown option '" + a + "' (see tide bench-solvers --help)");
+    }
+  }
+  tide::run_bench_solvers(options, std::cout);
+  return 0;
+}
+
 int cmd_bench(Args& args) {
   std::optional<std::string> scene;
   std::vector<std::string> overrides;
@@ -145,13 +220,8 @@ int cmd_bench(Args& args) {
       return 0;
     } else if (a == "--threads") {
       options.threads.clear();
-      const std::string list = args.take_value(a);
-      std::size_t start = 0;
-      while (start <= list.size()) {
-        const std::size_t comma = std::min(list.find(',', start), list.size());
-        options.threads.push_back(parse_int(a, std::string_view(list).substr(start, comma - start), 1));
-        start = comma + 1;
-      }
+      for (const std::string& t : split_list(args.take_value(a)))
+        options.threads.push_back(parse_int(a, t, 1));
     } else if (a == "--frames") {
       overrides.push_back("time.frames=" + std::to_string(parse_int(a, args.take_value(a), 1)));
     } else if (a == "--set") {
@@ -189,6 +259,7 @@ int main(int argc, char** argv) {
     const std::string cmd = args.words[args.next++];
     if (cmd == "run") return cmd_run(args);
     if (cmd == "bench") return cmd_bench(args);
+    if (cmd == "bench-solvers") return cmd_bench_solvers(args);
     if (cmd == "solvers") {
       // One line each: name, summary, and the parameters (scene keys solver.*.NAME.PARAMETER)
       // with their defaults.
