@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "solvers/linear_solver_registry.h"
+
 #include "apps/text_util.h"
 #include <sys/wait.h>
 #include <unistd.h>
@@ -246,6 +248,32 @@ TEST_F(CliTest, BenchHelpListsItsFlags) {
   EXPECT_EQ(r.status, 0) << r.err;
   for (const char* flag : {"--threads", "--frames", "--set", "--json"})
     EXPECT_TRUE(contains(r.out, flag)) << flag << " missing from:\n" << r.out;
+}
+
+TEST_F(CliTest, SolversPrintsOneLinePerRegisteredSolverWithItsParameters) {
+  const Result r = tide({"solvers"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  const auto names = tide::linear_solver_names();
+  EXPECT_EQ(static_cast<std::size_t>(std::count(r.out.begin(), r.out.end(), '\n')), names.size())
+      << r.out;
+  for (std::string_view name : names) {
+    EXPECT_TRUE(contains(r.out, std::string(name) + "\t")) << name << " missing from:\n" << r.out;
+    for (const tide::SolverParameter& p : tide::linear_solver_parameters(name))
+      EXPECT_TRUE(contains(r.out, std::string(p.name) + " = ")) << p.name;
+  }
+}
+
+TEST_F(CliTest, BenchSolversTimesEverySolverOnASmallSize) {
+  const Result r = tide({"bench-solvers", "--sizes", "24", "--threads", "1", "--source",
+                         TIDE_SOURCE_DIR});
+  EXPECT_EQ(r.status, 0) << r.err;
+  for (std::string_view name : tide::linear_solver_names())
+    for (const char* scene : {"dam_break ", "full_tank "})
+      EXPECT_TRUE(contains(r.out, std::string(scene)) &&
+                  contains(r.out, "  " + std::string(name) + " "))
+          << name << " missing from:\n" << r.out;
+  EXPECT_FALSE(contains(r.out, "NOT CONVERGED")) << r.out;
+  EXPECT_EQ(tide({"bench-solvers", "--solvers", "nope"}).status, 2);
 }
 
 TEST_F(CliTest, RunSchemaListsEveryContractKey) {
