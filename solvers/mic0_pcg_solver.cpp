@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/timer.h"
+#include "solvers/pcg.h"
 
 namespace tide {
 
@@ -108,44 +109,11 @@ void Mic0PcgSolver::apply_preconditioner(const SparseMatrix& a, const Eigen::Vec
   }, 1);
 }
 
-namespace {
-
-// Vectors below this length are cheaper in one thread than split into tasks (measured on the
-// seed scenes, ~6,000 unknowns: TBB's per-call cost exceeds a whole serial pass).
-constexpr std::size_t kParallelGrain = 16384;
-
-void multiply(const SparseMatrix& a, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const double* value = a.valuePtr();
-  parallel_for(static_cast<std::size_t>(a.rows()), [&](std::size_t i) {
-    double s = 0.0;
-    for (int k = outer[i]; k < outer[i + 1]; ++k) s += value[k] * x[inner[k]];
-    y[i] = s;
-  }, kParallelGrain);
-}
-
-// Sum over i in [0, n) of what row_pass(begin, end) returns for fixed blocks of rows: one
-// memory pass that updates vectors and returns its block's share of a dot product. The blocks
-// and their order are fixed, so the sum does not depend on the thread count.
-template <class RowPass>
-double fused_pass(std::size_t n, RowPass&& row_pass) {
-  return reduce_blocks_ordered(n, 0.0, row_pass, [](double u, double v) { return u + v; },
-                               kParallelGrain);
-}
-
-// Fixed-order sums (parallel_sum's blocks), so results do not depend on the thread count.
-double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
-  return parallel_sum(static_cast<std::size_t>(u.size()), [&](std::size_t i) { return u[i] * v[i]; });
-}
-
-}  // namespace
-
 SolveReport Mic0PcgSolver::solve_scaled(const SparseMatrix& a, const SystemLayout& /*layout*/,
                                         const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                         double tolerance_scale) {
   SolveReport report;
-  const double b_norm = std::sqrt(dot(b, b));
+  const double b_norm = std::sqrt(pcg::dot(b, b));
   if (b_norm == 0.0) {
     x.setZero();
     return report;
@@ -154,57 +122,9 @@ SolveReport Mic0PcgSolver::solve_scaled(const SparseMatrix& a, const SystemLayou
   factor(a);
   report.setup_ms = setup.elapsed_ms();
   Stopwatch solve;
-  const std::size_t n = static_cast<std::size_t>(a.rows());
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const double* value = a.valuePtr();
-  Eigen::VectorXd r(n), z(n), s(n), q(n);
-  multiply(a, x, q);
-  parallel_for(n, [&](std::size_t i) { r[i] = b[i] - q[i]; }, kParallelGrain);
-  const double target = config_.tolerance * tolerance_scale * b_norm;
-  double r_norm = std::sqrt(dot(r, r));
-  if (r_norm > target) {
-    // Standard PCG (Bridson's Fig. 5.2), with the vector updates fused into three passes per
-    // iteration. q = A s is updated as A z + beta q (A s_new = A z + beta A s_old), so the new
-    // direction, its product and s.q come out of one pass over the matrix.
-    apply_preconditioner(a, r, z);
-    s = z;
-    multiply(a, s, q);
-    double rho = dot(r, z);
-    double s_dot_q = dot(s, q);
-    for (int it = 1; it <= config_.max_iterations; ++it) {
-      const double alpha = rho / s_dot_q;
-      const double r_dot_r = fused_pass(n, [&](std::size_t begin, std::size_t end) {
-        double sum = 0.0;
-        for (std::size_t i = begin; i < end; ++i) {
-          x[i] += alpha * s[i];
-          r[i] -= alpha * q[i];
-          sum += r[i] * r[i];
-        }
-        return sum;
-      });
-      report.iterations = it;
-      r_norm = std::sqrt(r_dot_r);
-      if (r_norm <= target) break;
-      apply_preconditioner(a, r, z);
-      const double rho_new = dot(r, z);
-      const double beta = rho_new / rho;
-      s_dot_q = fused_pass(n, [&](std::size_t begin, std::size_t end) {
-        double sum = 0.0;
-        for (std::size_t i = begin; i < end; ++i) {
-          double az = 0.0;
-          for (int k = outer[i]; k < outer[i + 1]; ++k) az += value[k] * z[inner[k]];
-          q[i] = az + beta * q[i];
-          s[i] = z[i] + beta * s[i];
-          sum += s[i] * q[i];
-        }
-        return sum;
-      });
-      rho = rho_new;
-    }
-  }
-  report.residual = r_norm / b_norm;
-  report.converged = r_norm <= target;
+  pcg::solve(a, b, config_.tolerance * tolerance_scale * b_norm, config_.max_iterations,
+             [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { apply_preconditioner(a, r, z); },
+             x, report);
   report.solve_ms = solve.elapsed_ms();
   return report;
 }

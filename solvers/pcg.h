@@ -4,8 +4,7 @@
 // the vector updates write disjoint entries, the dot products are parallel_sum's fixed-order
 // reductions. Stops when the recurrence residual ||r||_2 <= target or after max_iterations.
 //
-// Used by mgpcg. mic0 keeps its own copy of this loop for now (its kernels are being optimised
-// separately); it can move onto this one unchanged.
+// Used by mic0 and mgpcg.
 
 #include <cmath>
 
@@ -31,12 +30,27 @@ inline double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
   return parallel_sum(static_cast<std::size_t>(u.size()), [&](std::size_t i) { return u[i] * v[i]; });
 }
 
+// Sum over fixed blocks of rows of what row_pass(begin, end) returns: one memory pass that
+// updates vectors and returns its block's share of a dot product. The blocks and their order
+// are fixed, so the sum does not depend on the thread count.
+template <class RowPass>
+double fused_pass(std::size_t n, RowPass&& row_pass) {
+  return reduce_blocks_ordered(n, 0.0, row_pass, [](double u, double v) { return u + v; }, kGrain);
+}
+
 // Solves a x = b from the guess in x; precondition(r, z) writes z = M r. Fills iterations,
 // residual (relative to ||b||, b != 0) and converged of `report`.
+//
+// The vector updates are fused into three passes per iteration besides the preconditioner:
+// q = A p is carried as A z + beta q (A p_new = A z + beta A p_old), so the new direction, its
+// product and p.q come out of one pass over the matrix, and r.r comes with the x, r update.
 template <class Precondition>
 void solve(const SparseMatrix& a, const Eigen::VectorXd& b, double target, int max_iterations,
            Precondition&& precondition, Eigen::VectorXd& x, SolveReport& report) {
   const std::size_t n = static_cast<std::size_t>(a.rows());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* value = a.valuePtr();
   Eigen::VectorXd r(n), z(n), p(n), q(n);
   multiply(a, x, q);
   parallel_for(n, [&](std::size_t i) { r[i] = b[i] - q[i]; }, kGrain);
@@ -44,21 +58,37 @@ void solve(const SparseMatrix& a, const Eigen::VectorXd& b, double target, int m
   if (r_norm > target) {
     precondition(r, z);
     p = z;
+    multiply(a, p, q);
     double rz = dot(r, z);
+    double p_dot_q = dot(p, q);
     for (int it = 1; it <= max_iterations; ++it) {
-      multiply(a, p, q);
-      const double alpha = rz / dot(p, q);
-      parallel_for(n, [&](std::size_t i) {
-        x[i] += alpha * p[i];
-        r[i] -= alpha * q[i];
-      }, kGrain);
+      const double alpha = rz / p_dot_q;
+      const double r_dot_r = fused_pass(n, [&](std::size_t begin, std::size_t end) {
+        double sum = 0.0;
+        for (std::size_t i = begin; i < end; ++i) {
+          x[i] += alpha * p[i];
+          r[i] -= alpha * q[i];
+          sum += r[i] * r[i];
+        }
+        return sum;
+      });
       report.iterations = it;
-      r_norm = std::sqrt(dot(r, r));
+      r_norm = std::sqrt(r_dot_r);
       if (r_norm <= target) break;
       precondition(r, z);
       const double rz_new = dot(r, z);
       const double beta = rz_new / rz;
-      parallel_for(n, [&](std::size_t i) { p[i] = z[i] + beta * p[i]; }, kGrain);
+      p_dot_q = fused_pass(n, [&](std::size_t begin, std::size_t end) {
+        double sum = 0.0;
+        for (std::size_t i = begin; i < end; ++i) {
+          double az = 0.0;
+          for (int k = outer[i]; k < outer[i + 1]; ++k) az += value[k] * z[inner[k]];
+          q[i] = az + beta * q[i];
+          p[i] = z[i] + beta * p[i];
+          sum += p[i] * q[i];
+        }
+        return sum;
+      });
       rz = rz_new;
     }
   }
