@@ -9,7 +9,9 @@ gravity: [0.0, -9.8]
 fluid: {density: 1.0, viscosity: 0.0}
 time: {fps: 60, frames: 10, cfl: 1.0}
 solver:
-  pressure: {linear_solver: mic0, tolerance: 1.0e-6, max_iterations: 4000}
+  # mgpcg: its iteration count does not grow with the grid and its smoother runs on both
+  # cores (MIC(0)'s triangular sweeps are sequential).
+  pressure: {linear_solver: mgpcg, tolerance: 1.0e-6, max_iterations: 200}
 particles: {per_cell: 4, seed: 1, seeding: jittered}
 fluid_regions:
   - box: {min: [0.0, 0.0], max: [1.0, 1.0]}
