@@ -74,6 +74,14 @@ BenchRun bench_once(const SceneConfig& config, int threads) {
   return run;
 }
 
+// One untimed frame, so that thread-pool start-up and first touches of memory do not land on
+// the first timed run only.
+void warm_up(const SceneConfig& config, int threads) {
+  SceneConfig warm = config;
+  warm.time.frames = 1;
+  bench_once(warm, threads);
+}
+
 double peak_rss_mib() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -84,6 +92,7 @@ double peak_rss_mib() {
 
 void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostream& out) {
   std::vector<BenchRun> runs;
+  warm_up(config, options.threads.front());
   for (int t : options.threads) runs.push_back(bench_once(config, t));
   const BenchRun& base = runs.front();
   char line[256];
@@ -185,11 +194,7 @@ void run_scaling(const std::vector<SceneConfig>& configs, int threads, std::ostr
   std::snprintf(line, sizeof(line), "%12s %10s %10s %9s %14s %16s\n", "resolution", "cells",
                 "particles", "substeps", "ms/substep", "ns/particle-step");
   out << line;
-  if (!configs.empty()) {  // warm-up: thread pool start and first-touch costs off the table
-    SceneConfig warm = configs.front();
-    warm.time.frames = 1;
-    bench_once(warm, threads);
-  }
+  if (!configs.empty()) warm_up(configs.front(), threads);
   // Least-squares fit of log(ms per substep) = a + exponent * log(cells).
   double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
   for (const SceneConfig& config : configs) {
