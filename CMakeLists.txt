@@ -34,6 +34,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)  # libpng-dev: rendered frames and plots (apps/ only)
 
 add_subdirectory(core)
 add_subdirectory(grids)

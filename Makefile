@@ -6,7 +6,11 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 PACKAGES = cmake g++ make pkg-config libeigen3-dev libtbb-dev libsuitesparse-dev \
-           libyaml-cpp-dev libgtest-dev libbenchmark-dev
+           libyaml-cpp-dev libgtest-dev libbenchmark-dev \
+           libpng-dev ffmpeg libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri xvfb xauth
+# libpng-dev: rendered frames and plots (required). ffmpeg: `tide run --video` (optional at run
+# time). libglfw3-dev, libimgui-dev, libgl-dev: the `tide view` window (built when present).
+# libgl1-mesa-dri, xvfb, xauth: software OpenGL under a virtual X server for the viewer's test.
 
 .PHONY: deps build run test test-slow asan
 

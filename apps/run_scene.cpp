@@ -6,8 +6,12 @@
 #include <filesystem>
 #include <ostream>
 
+#include "apps/frame_render.h"
 #include "apps/output_files.h"
+#include "apps/particle_colouring.h"
+#include "apps/png_file.h"
 #include "apps/simulation.h"
+#include "apps/video.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/timer.h"
@@ -76,17 +80,29 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
   try {
     fs::create_directories(dir);
     if (format != ParticleFormat::kNone) fs::create_directories(dir / "particles");
+    if (config.output.render == RenderFormat::kPng) fs::create_directories(dir / "frames");
     write_file_atomically(dir / "scene.yaml", resolved_scene_yaml(config));
   } catch (const std::exception& e) {
     throw InputError("output.dir: cannot write to '" + dir.string() + "': " + e.what());
   }
-  auto write_particles = [&](int frame) {
-    if (format == ParticleFormat::kNone || frame % config.output.every != 0) return;
+  const bool render = config.output.render == RenderFormat::kPng;
+  // One colour scale for the whole run, so that colours compare across frames.
+  const ColourScale scale =
+      automatic_colour_scale(sim, config.output.render_field, config.output.render_range);
+  std::vector<fs::path> rendered;
+  auto write_outputs = [&](int frame) {
+    if (frame % config.output.every != 0) return;
     const Particles& p = sim.state().particles;
     if (format == ParticleFormat::kVtp)
       write_file_atomically(dir / "particles" / frame_name(frame, "vtp"), particles_vtp(p));
-    else
+    else if (format == ParticleFormat::kCsv)
       write_file_atomically(dir / "particles" / frame_name(frame, "csv"), particles_csv(p));
+    if (render) {
+      const std::vector<double> values = particle_values(sim, config.output.render_field);
+      rendered.push_back(dir / "frames" / frame_name(frame, "png"));
+      write_png(rendered.back(),
+                render_frame(frame_scene(sim, values, scale), config.output.render_width));
+    }
   };
 
   StatsTable stats(stats_columns());
@@ -94,7 +110,7 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
   summary.particles = sim.state().particles.size();
   stats.add_row(stats_row(FrameReport{}, sim.measure(), summary.particles));
   write_file_atomically(dir / "stats.csv", stats.csv());
-  write_particles(0);
+  write_outputs(0);
 
   const bool tty = ::isatty(STDERR_FILENO) == 1;
   const int frames = config.time.frames;
@@ -105,7 +121,7 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
     for (const std::string& w : report.warnings) log << "tide: warning: " << w << "\n";
     stats.add_row(stats_row(report, sim.measure(), sim.state().particles.size()));
     write_file_atomically(dir / "stats.csv", stats.csv());
-    write_particles(f);
+    write_outputs(f);
     summary.frames = f;
     summary.substeps += report.substeps;
     for (int k = 0; k < static_cast<int>(Stage::kCount); ++k) summary.stage_ms[k] += report.stage_ms[k];
@@ -121,6 +137,10 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
       log << line << "\n";
   }
   summary.wall_s = wall.elapsed_ms() / 1000.0;
+  if (options.video &&
+      assemble_video(rendered, config.time.fps / config.output.every, *options.video, log) &&
+      !options.quiet)
+    log << "video: " << options.video->string() << " (" << rendered.size() << " frames)\n";
   if (!options.quiet) {
     char line[200];
     std::snprintf(line, sizeof(line),

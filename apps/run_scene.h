@@ -1,9 +1,12 @@
 #pragma once
 // `tide run`: a scene from its initial state through time.frames frames, writing the output
-// directory of contract.md (scene.yaml, stats.csv, particles/NNNNN.{vtp,csv}).
+// directory of contract.md (scene.yaml, stats.csv, particles/NNNNN.{vtp,csv}) and, with
+// output.render: png, frames/NNNNN.png; --video assembles those into a video.
 
 #include <array>
+#include <filesystem>
 #include <iosfwd>
+#include <optional>
 
 #include "apps/scene_config.h"
 #include "solvers/flip_step.h"
@@ -12,6 +15,8 @@ namespace tide {
 
 struct RunOptions {
   bool quiet = false;
+  // .mp4 or .gif made from DIR/frames/ after the run (needs output.render: png and ffmpeg).
+  std::optional<std::filesystem::path> video;
 };
 
 struct RunSummary {

@@ -520,6 +520,8 @@ const std::vector<std::string> kTransferNames{"pic", "flip"};
 const std::vector<std::string> kPolicyNames{"warn", "fail"};
 const std::vector<std::string> kSeedingNames{"jittered", "lattice"};
 const std::vector<std::string> kFormatNames{"vtp", "csv", "none"};
+const std::vector<std::string> kRenderNames{"none", "png"};
+const std::vector<std::string> kColourFieldNames{"speed", "pressure", "vorticity"};
 
 std::vector<std::string> grid_names() { return to_strings(grid_type_names()); }
 std::vector<std::string> solver_names() { return to_strings(linear_solver_names()); }
@@ -830,6 +832,41 @@ std::vector<KeySpec> build_key_specs() {
                  }
                  return kFormatNames[0];
                }});
+  s.push_back({"output.render", "one of: " + join(kRenderNames), "-",
+               "Rendered pictures: png writes DIR/frames/NNNNN.png every output.every frames "
+               "(particles coloured by output.render_field, colour bar, solids, time).",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.output.render =
+                     read_choice(f, kRenderNames) == 0 ? RenderFormat::kNone : RenderFormat::kPng;
+               },
+               [](const SceneConfig& c) {
+                 return kRenderNames[c.output.render == RenderFormat::kNone ? 0 : 1];
+               }});
+  s.push_back({"output.render_width", "integer in [64, 8192]", "px",
+               "Width of rendered pictures; the height follows the domain's aspect ratio.",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.output.render_width = static_cast<int>(
+                     read_integer(f, 64, 8192, "an integer in [64, 8192] (pixels)"));
+               },
+               [](const SceneConfig& c) { return std::to_string(c.output.render_width); }});
+  s.push_back({"output.render_field", "one of: " + join(kColourFieldNames), "-",
+               "What rendered particles are coloured by: speed [m/s], pressure [Pa] or "
+               "vorticity [1/s].",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.output.render_field =
+                     static_cast<ColourField>(read_choice(f, kColourFieldNames));
+               },
+               [](const SceneConfig& c) {
+                 return kColourFieldNames[static_cast<std::size_t>(c.output.render_field)];
+               }});
+  s.push_back({"output.render_range", "number >= 0", "m/s, Pa or 1/s",
+               "Top of the colour scale in the unit of output.render_field (vorticity: "
+               "-range..range); 0 = automatic from the initial state (the free-fall speed from "
+               "the highest particle, its hydrostatic pressure).",
+               [](const Field& f, SceneConfig& c, ReadState&) {
+                 c.output.render_range = read_checked(f, non_negative, "a number >= 0");
+               },
+               [](const SceneConfig& c) { return format_double(c.output.render_range); }});
   return s;
 }
 

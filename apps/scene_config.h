@@ -14,11 +14,18 @@
 namespace tide {
 
 enum class ParticleFormat { kVtp, kCsv, kNone };
+enum class RenderFormat { kNone, kPng };
+// What rendered particles are coloured by (apps/particle_colouring.h).
+enum class ColourField { kSpeed, kPressure, kVorticity };
 
 struct OutputConfig {
   std::filesystem::path dir = "out";  // relative paths are relative to the working directory
-  int every = 1;                      // write particles every N frames (stats every frame)
+  int every = 1;                      // write particles (and frames) every N frames
   ParticleFormat particle_format = ParticleFormat::kVtp;
+  RenderFormat render = RenderFormat::kNone;  // png: DIR/frames/NNNNN.png
+  int render_width = 800;                     // [px]; the height follows the domain's aspect
+  ColourField render_field = ColourField::kSpeed;
+  double render_range = 0.0;  // top of the colour scale in the field's unit; 0 = automatic
 };
 
 struct SceneConfig {

@@ -38,6 +38,7 @@ tide_test_executable(tide_apps_tests
   apps/scene_config_test.cpp
   apps/output_files_test.cpp
   apps/cli_test.cpp
+  apps/frame_render_test.cpp
 )
 tide_test_executable(tide_scene_tests
   scenes/hydrostatic_test.cpp

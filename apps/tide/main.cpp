@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -12,8 +13,11 @@
 #include <vector>
 
 #include "apps/bench.h"
+#include "apps/png_file.h"
 #include "apps/run_scene.h"
 #include "apps/scene_config.h"
+#include "apps/stats_plot.h"
+#include "apps/video.h"
 #include "core/error.h"
 #include "grids/grid_factory.h"
 #include "solvers/linear_solver_registry.h"
@@ -28,6 +32,8 @@ usage:
   tide run SCENE.yaml [options]     run a scene and write its output directory
   tide run --schema                 print every scene key with type, unit and default
   tide bench SCENE.yaml [options]   time a scene at several thread counts, per stage
+  tide plot DIR [options]           draw DIR/stats.csv of a run as DIR/plot.png
+  tide view SCENE.yaml [options]    watch and steer a scene live in a window
   tide solvers                      list the registered linear solvers
   tide grids                        list the registered grid types
   tide CMD --help                   the options of CMD
@@ -45,11 +51,17 @@ options:
                           e.g. --set domain.resolution=[128,128] --set method.transfer=pic
                           (repeatable; applied in order, before the flags above)
   --particle-format F     vtp | csv | none (output.particle_format)
+  --render F              png | none (output.render): png writes DIR/frames/NNNNN.png
+                          (size: --set output.render_width=PX, default 800)
+  --video FILE            FILE.mp4 or FILE.gif assembled from the frames by ffmpeg after the
+                          run (implies --render png; without ffmpeg the run still succeeds
+                          and says how to get it)
   --quiet                 no progress on stderr
   --schema                print every scene key and exit
 
 writes DIR/scene.yaml (the resolved scene), DIR/stats.csv (one row per frame) and
-DIR/particles/NNNNN.vtp (or .csv) for every output.every-th frame, frame 0 the initial state.
+DIR/particles/NNNNN.vtp (or .csv) for every output.every-th frame, frame 0 the initial state;
+with --render png also DIR/frames/NNNNN.png for the same frames.
 )";
 
 constexpr const char* kBenchHelp = R"(usage: tide bench SCENE.yaml [options]
@@ -62,6 +74,18 @@ options:
   --frames N              frames per run (default: time.frames of the scene)
   --set KEY=VALUE         override a scene key (repeatable)
   --json FILE             also write the results as JSON
+)";
+
+constexpr const char* kPlotHelp = R"(usage: tide plot DIR [options]
+
+Draws DIR/stats.csv (written by tide run) as one PNG of six panels against simulated time:
+kinetic, potential and total energy [J/m]; fluid volume drift [% of frame 0]; substeps per
+frame; pressure iterations per frame; the largest relative pressure residual of each frame
+(log axis); wall time per stage [ms per frame].
+
+options:
+  --out FILE              the PNG to write (default DIR/plot.png)
+  --width PX              image width in pixels, 400..8192 (default 1200)
 )";
 
 int parse_int(std::string_view flag, std::string_view text, int min_value) {
@@ -111,6 +135,11 @@ int cmd_run(Args& args) {
       flag_overrides.push_back("threads=" + std::to_string(parse_int(a, args.take_value(a), 0)));
     } else if (a == "--particle-format") {
       flag_overrides.push_back("output.particle_format=" + yaml_literal(args.take_value(a)));
+    } else if (a == "--render") {
+      flag_overrides.push_back("output.render=" + yaml_literal(args.take_value(a)));
+    } else if (a == "--video") {
+      options.video = args.take_value(a);
+      (void)tide::video_format(*options.video, "--video");  // bad names fail before the run
     } else if (a == "--set") {
       overrides.push_back(args.take_value(a));
     } else if (a == "--quiet") {
@@ -125,7 +154,8 @@ int cmd_run(Args& args) {
   }
   if (!scene) throw InputError("tide run: missing SCENE.yaml (see tide run --help)");
   overrides.insert(overrides.end(), flag_overrides.begin(), flag_overrides.end());
-  const tide::SceneConfig config = tide::load_scene_config(*scene, overrides);
+  tide::SceneConfig config = tide::load_scene_config(*scene, overrides);
+  if (options.video) config.output.render = tide::RenderFormat::kPng;
   try {
     tide::run_scene(config, options, std::cerr);
   } catch (const tide::NotImplementedError& e) {
@@ -176,6 +206,40 @@ int cmd_bench(Args& args) {
   return 0;
 }
 
+int cmd_plot(Args& args) {
+  std::optional<std::string> dir, out;
+  int width = 1200;
+  while (!args.done()) {
+    const std::string a = args.words[args.next++];
+    if (a == "--help" || a == "-h") {
+      std::cout << kPlotHelp;
+      return 0;
+    } else if (a == "--out") {
+      out = args.take_value(a);
+    } else if (a == "--width") {
+      width = parse_int(a, args.take_value(a), 400);
+      if (width > 8192) throw InputError("--width " + std::to_string(width) + ": expected at most 8192");
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("tide plot: unknown option '" + a + "' (see tide plot --help)");
+    } else if (dir) {
+      throw InputError("tide plot: one run directory expected, got '" + *dir + "' and '" + a + "'");
+    } else {
+      dir = a;
+    }
+  }
+  if (!dir) throw InputError("tide plot: missing DIR, a tide run output directory (see tide plot --help)");
+  const std::filesystem::path stats = std::filesystem::path(*dir) / "stats.csv";
+  const std::filesystem::path file = out ? std::filesystem::path(*out) : std::filesystem::path(*dir) / "plot.png";
+  const tide::Image image = tide::plot_stats(tide::read_stats_csv(stats), stats, width);
+  try {
+    tide::write_png(file, image);
+  } catch (const std::runtime_error& e) {
+    throw InputError("--out " + file.string() + ": " + e.what());
+  }
+  std::cout << "plot: " << file.string() << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -189,6 +253,7 @@ int main(int argc, char** argv) {
     const std::string cmd = args.words[args.next++];
     if (cmd == "run") return cmd_run(args);
     if (cmd == "bench") return cmd_bench(args);
+    if (cmd == "plot") return cmd_plot(args);
     if (cmd == "solvers") {
       for (std::string_view name : tide::linear_solver_names())
         std::cout << name << "\t" << tide::linear_solver_summary(name) << "\n";

@@ -9,7 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include "apps/frame_render.h"
+#include "apps/line_chart.h"
+#include "apps/png_file.h"
 #include "apps/text_util.h"
+#include "apps/video.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -158,12 +162,15 @@ class CliTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(root_); }
 
-  // Runs `tide ARGS...` in work_ with stdin from /dev/null.
-  Result tide(const std::vector<std::string>& args) const {
+  // Runs `tide ARGS...` in work_ with stdin from /dev/null; `wrapper` (a command such as
+  // {"env", "PATH=/x"} or {"xvfb-run", "-a"}) runs tide when given.
+  Result tide(const std::vector<std::string>& args,
+              const std::vector<std::string>& wrapper = {}) const {
     const fs::path out = root_ / "stdout.txt", err = root_ / "stderr.txt";
     std::string cmd = "cd ";
     cmd += shell_quote(work_.string());
     cmd += " && exec timeout 120 ";
+    for (const std::string& w : wrapper) cmd += shell_quote(w) + ' ';
     cmd += shell_quote(tide_executable().string());
     for (const std::string& a : args) {
       cmd += ' ';
@@ -561,6 +568,137 @@ TEST_F(CliTest, BenchPrintsEveryStageAndWritesJson) {
   EXPECT_TRUE(std::regex_search(text, std::regex("\"threads\": *2\\b"))) << text;
   EXPECT_FALSE(fs::exists(work_ / "out")) << "bench writes no run output";
   EXPECT_TRUE(temp_files(work_).empty());
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// Pictures: rendered frames, video, plots
+
+constexpr tide::Rgba kAtRest{68, 1, 84, 255};  // viridis(0): the speed of still fluid
+
+// The pixel of world point (x, y) in a frame of the 2 m x 2 m seed scenes.
+tide::Rgba frame_pixel(const tide::Image& image, double x, double y) {
+  const tide::FrameLayout l =
+      tide::frame_layout(tide::Box2{tide::Vec2(0, 0), tide::Vec2(2, 2)}, image.width);
+  return image.at(static_cast<int>(l.domain.x0 + x / 2.0 * l.domain.width()),
+                  static_cast<int>(l.domain.y1 - y / 2.0 * l.domain.height()));
+}
+
+TEST_F(CliTest, RenderPngWritesEveryFrameAtTheConfiguredWidth) {
+  const fs::path out = work_ / "render";
+  const Result r = tide({"run", kDamBreak, "--frames", "2", "--out", out.string(), "--set", kSmall,
+                         "--set", "output.render_width=300", "--particle-format", "none",
+                         "--render", "png", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(files_in(out / "frames"),
+            (std::vector<std::string>{"00000.png", "00001.png", "00002.png"}));
+  const tide::Image first = tide::read_png(out / "frames" / "00000.png");
+  EXPECT_EQ(first.width, 300);
+  EXPECT_EQ(first.height,
+            tide::frame_layout(tide::Box2{tide::Vec2(0, 0), tide::Vec2(2, 2)}, 300).height);
+  // The dam's column (0.51 m square in the corner) at rest; empty domain above it.
+  EXPECT_EQ(frame_pixel(first, 0.25, 0.25), kAtRest);
+  EXPECT_EQ(frame_pixel(first, 1.5, 1.5), tide::kDomainColour);
+  EXPECT_EQ(frame_pixel(first, 0.25, 0.8), tide::kDomainColour);
+  // Two frames later the column has started to fall: its top corner moves.
+  const tide::Image last = tide::read_png(out / "frames" / "00002.png");
+  EXPECT_FALSE(last.pixels == first.pixels);
+  EXPECT_EQ(yaml_value(read_all(out / "scene.yaml"), "output.render"), "png");
+  EXPECT_EQ(yaml_value(read_all(out / "scene.yaml"), "output.render_width"), "300");
+  EXPECT_TRUE(temp_files(out).empty());
+}
+
+TEST_F(CliTest, RenderBadValuesExitTwoNamingTheKey) {
+  expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--render", "jpg"}),
+                   {"output.render", "png"});
+  expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--set", "output.render_width=10"}),
+                   {"output.render_width", "[64, 8192]"});
+  expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--set", "output.render_field=heat"}),
+                   {"output.render_field", "vorticity"});
+  expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--video", "clip.avi"}),
+                   {"--video", "clip.avi", ".mp4", ".gif"});
+}
+
+TEST_F(CliTest, VideoWithoutFfmpegStillSucceedsAndSaysHowToGetIt) {
+  const fs::path out = work_ / "noffmpeg";
+  const Result r = tide({"run", kDamBreak, "--frames", "1", "--out", out.string(), "--set", kSmall,
+                         "--set", "output.render_width=200", "--particle-format", "none",
+                         "--video", (work_ / "clip.mp4").string(), "--quiet"},
+                        {"env", "PATH=/nonexistent"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "ffmpeg is not installed")) << r.err;
+  EXPECT_TRUE(contains(r.err, "apt-get install ffmpeg")) << r.err;
+  EXPECT_FALSE(fs::exists(work_ / "clip.mp4"));
+  // --video implies --render png: the frames are there to assemble by hand.
+  EXPECT_EQ(files_in(out / "frames"), (std::vector<std::string>{"00000.png", "00001.png"}));
+}
+
+TEST_F(CliTest, VideoMp4AndGifWithFfmpeg) {
+  if (!tide::find_on_path("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed (apt-get install ffmpeg)";
+  for (const std::string name : {"clip.mp4", "clip.gif"}) {
+    const fs::path out = work_ / ("video_" + name);
+    const Result r = tide({"run", kDamBreak, "--frames", "3", "--out", out.string(), "--set", kSmall,
+                           "--set", "output.every=2", "--set", "output.render_width=201",
+                           "--particle-format", "none", "--video", (work_ / name).string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "video: ")) << r.err;
+    const std::string bytes = read_all(work_ / name);
+    ASSERT_GT(bytes.size(), 100u) << name;
+    if (name == "clip.mp4")
+      EXPECT_EQ(bytes.substr(4, 4), "ftyp");  // an MP4 (ISO base media) file
+    else
+      EXPECT_EQ(bytes.substr(0, 6), "GIF89a");
+    // Frames 0 and 2 (every 2nd); no scratch links or temporary files left behind.
+    EXPECT_EQ(files_in(out / "frames"), (std::vector<std::string>{"00000.png", "00002.png"}));
+    EXPECT_TRUE(temp_files(work_).empty());
+  }
+}
+
+TEST_F(CliTest, PlotDrawsTheStatsOfARun) {
+  const fs::path out = work_ / "plotted";
+  ASSERT_EQ(tide({"run", kDamBreak, "--frames", "6", "--out", out.string(), "--set", kSmall,
+                  "--particle-format", "none", "--quiet"})
+                .status,
+            0);
+  const Result r = tide({"plot", out.string(), "--width", "800"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "plot.png"));
+  const tide::Image plot = tide::read_png(out / "plot.png");
+  EXPECT_EQ(plot.width, 800);
+  EXPECT_EQ(plot.height, 720);
+  // Lines in the series colours (the first series blue in every panel, the residual red; the
+  // lines are antialiased, so "in the colour" is within a small distance) and ink for axes,
+  // ticks and labels.
+  auto near = [](tide::Rgba a, tide::Rgba b) {
+    return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) < 60;
+  };
+  int blue = 0, red = 0, ink = 0;
+  for (const tide::Rgba& c : plot.pixels) {
+    blue += near(c, tide::series_colour(0));
+    red += near(c, tide::series_colour(3));
+    ink += c == tide::kInkColour;
+  }
+  EXPECT_GT(blue, 1000);  // five panels of lines across 600 px of axes
+  EXPECT_GT(red, 300);
+  EXPECT_GT(ink, 5000);
+  // --out elsewhere.
+  EXPECT_EQ(tide({"plot", out.string(), "--out", (work_ / "p.png").string()}).status, 0);
+  EXPECT_EQ(tide::read_png(work_ / "p.png").width, 1200);
+}
+
+TEST_F(CliTest, PlotBadInputExitsTwo) {
+  expect_bad_input(tide({"plot", "nowhere"}), {"nowhere/stats.csv"});
+  expect_bad_input(tide({"plot"}), {"missing DIR"});
+  expect_bad_input(tide({"plot", ".", "--width", "5"}), {"--width"});
+  expect_bad_input(tide({"plot", ".", "--colour"}), {"--colour"});
+  fs::create_directories(work_ / "bad");
+  std::ofstream(work_ / "bad" / "stats.csv") << "frame,time\n0,0\n1,x\n";
+  expect_bad_input(tide({"plot", "bad"}), {"bad/stats.csv:3", "time"});
+  std::ofstream(work_ / "bad" / "stats.csv") << "frame,time\n0,0\n";
+  expect_bad_input(tide({"plot", "bad"}), {"kinetic_energy"});
+  const Result help = tide({"--help"});
+  EXPECT_TRUE(contains(help.out, "tide plot DIR"));
+  EXPECT_TRUE(contains(help.out, "tide view SCENE.yaml"));
 }
 
 }  // namespace

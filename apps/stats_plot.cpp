@@ -1,0 +1,131 @@
+#include "apps/stats_plot.h"
+
+#include <cmath>
+#include <fstream>
+#include <string_view>
+
+#include "apps/frame_render.h"
+#include "apps/line_chart.h"
+#include "core/error.h"
+#include "solvers/flip_step.h"
+
+namespace tide {
+namespace {
+
+std::vector<std::string> split_commas(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+}  // namespace
+
+std::map<std::string, std::vector<double>> read_stats_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in)
+    throw InputError(file.string() + ": cannot read (no such file? run `tide run` with --out " +
+                     file.parent_path().string() + " first)");
+  std::string line;
+  if (!std::getline(in, line) || line.empty())
+    throw InputError(file.string() + ":1: empty; expected a header line");
+  const std::vector<std::string> header = split_commas(line);
+  std::map<std::string, std::vector<double>> columns;
+  for (const std::string& name : header) columns[name];
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split_commas(line);
+    if (cells.size() != header.size())
+      throw InputError(file.string() + ":" + std::to_string(number) + ": " +
+                       std::to_string(cells.size()) + " values; expected " +
+                       std::to_string(header.size()) + " (one per header column)");
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      char* end = nullptr;
+      const double v = std::strtod(cells[k].c_str(), &end);
+      if (cells[k].empty() || *end != '\0')
+        throw InputError(file.string() + ":" + std::to_string(number) + ": column " + header[k] +
+                         ": '" + cells[k] + "' is not a number");
+      columns[header[k]].push_back(v);
+    }
+  }
+  return columns;
+}
+
+Image plot_stats(const std::map<std::string, std::vector<double>>& columns,
+                 const std::filesystem::path& source, int width) {
+  auto column = [&](const std::string& name) -> const std::vector<double>& {
+    const auto it = columns.find(name);
+    if (it == columns.end())
+      throw InputError(source.string() + ": no column '" + name + "'; expected a stats.csv of "
+                       "`tide run`");
+    return it->second;
+  };
+  const std::vector<double>& time = column("time");
+  const std::vector<double>& ke = column("kinetic_energy");
+  const std::vector<double>& pe = column("potential_energy");
+  const std::vector<double>& volume = column("fluid_volume");
+  const std::size_t n = time.size();
+  // Frame 0 is the initial state: no substeps, solves or wall time yet.
+  auto after_first = [&](const std::vector<double>& v) {
+    std::vector<double> out(v);
+    if (!out.empty()) out[0] = NAN;
+    return out;
+  };
+  std::vector<double> total(n), drift(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    total[i] = ke[i] + pe[i];
+    drift[i] = volume.empty() || volume[0] == 0.0 ? NAN : 100.0 * (volume[i] / volume[0] - 1.0);
+  }
+  const std::string t = "simulated time [s]";
+  std::vector<LineChart> charts;
+  charts.push_back({"Energy", t, "J/m",
+                    {{"kinetic", time, ke, series_colour(0)},
+                     {"potential", time, pe, series_colour(1)},
+                     {"total", time, total, series_colour(2)}}});
+  charts.push_back({"Fluid volume drift", t, "% of frame 0", {{"", time, drift, series_colour(0)}}});
+  charts.push_back({"Substeps per frame", t, "substeps",
+                    {{"", time, after_first(column("substeps")), series_colour(0)}}});
+  charts.push_back({"Pressure iterations per frame", t, "iterations",
+                    {{"", time, after_first(column("pressure_iterations")), series_colour(0)}}});
+  charts.push_back({"Pressure residual (largest of the frame)", t, "||b-Ax|| / ||b||",
+                    {{"", time, after_first(column("pressure_residual")), series_colour(3)}},
+                    /*log_y=*/true});
+  LineChart stages{"Wall time per stage", t, "ms per frame", {}};
+  std::map<std::string_view, double> stage_total;
+  double all_stages = 0.0;
+  for (std::string_view stage : kStageNames) {
+    const auto it = columns.find("ms_" + std::string(stage));
+    if (it == columns.end()) continue;
+    for (double v : it->second) stage_total[stage] += v;
+    all_stages += stage_total[stage];
+  }
+  for (std::string_view stage : kStageNames) {
+    // Stages that did (almost) no work, such as viscosity 0 or no colliders, are left out.
+    if (!(stage_total[stage] > 0.01 * all_stages)) continue;
+    stages.series.push_back({std::string(stage), time,
+                             after_first(columns.at("ms_" + std::string(stage))),
+                             series_colour(static_cast<int>(stages.series.size()))});
+  }
+  charts.push_back(stages);
+
+  const int s = std::max(1, static_cast<int>(std::lround(width / 600.0)));
+  const int columns_per_row = 2, rows = 3;
+  const int height = static_cast<int>(std::lround(0.9 * width));
+  Image image(width, height, kPageColour);
+  const double pw = static_cast<double>(width) / columns_per_row;
+  const double ph = static_cast<double>(height) / rows;
+  for (std::size_t k = 0; k < charts.size(); ++k) {
+    const double x0 = pw * static_cast<double>(k % columns_per_row);
+    const double y0 = ph * static_cast<double>(k / columns_per_row);
+    draw_line_chart(image, {x0, y0, x0 + pw, y0 + ph}, charts[k], s);
+  }
+  return image;
+}
+
+}  // namespace tide
