@@ -7,15 +7,19 @@ namespace tide {
 
 void blend_pixel(Image& image, int x, int y, Rgba colour, double coverage) {
   if (!image.inside(x, y) || coverage <= 0.0) return;
-  const double a = std::min(coverage, 1.0) * colour.a / 255.0;
   Rgba& d = image.at(x, y);
+  if (coverage >= 1.0 && colour.a == 255) {  // the common case inside shapes
+    d = colour;
+    return;
+  }
+  const double a = std::min(coverage, 1.0) * colour.a / 255.0;
   auto mix = [a](std::uint8_t dst, std::uint8_t src) {
-    return static_cast<std::uint8_t>(std::lround(dst + (src - dst) * a));
+    return static_cast<std::uint8_t>(dst + (src - dst) * a + 0.5);
   };
   d.r = mix(d.r, colour.r);
   d.g = mix(d.g, colour.g);
   d.b = mix(d.b, colour.b);
-  d.a = static_cast<std::uint8_t>(std::lround(d.a + (255 - d.a) * a));
+  d.a = static_cast<std::uint8_t>(d.a + (255 - d.a) * a + 0.5);
 }
 
 void fill_rect(Image& image, const PixelRect& rect, Rgba colour) {

@@ -30,11 +30,7 @@ Simulation::Simulation(const SceneConfig& config) : config_(config) {
   // Touch the grid once so a grid type that cannot simulate yet fails here, before any work.
   (void)grid_->num_cells();
   solids_ = build_solid_geometry(*grid_, config_.colliders);
-  pressure_solver_ = make_linear_solver(config_.step.pressure_solver);
-  viscosity_solver_ = make_linear_solver(config_.step.viscosity_solver);
-  extrapolation_layers_ = config_.step.extrapolation_layers > 0
-                              ? config_.step.extrapolation_layers
-                              : static_cast<int>(std::ceil(config_.time.cfl)) + 2;
+  make_solvers();
   const Vec2 h = grid_->domain().size().cwiseQuotient(
       Vec2(config_.grid.resolution[0], config_.grid.resolution[1]));
   seed_particles(grid_->domain(), h, config_.fluid_regions, config_.colliders, config_.particles,
@@ -44,11 +40,25 @@ Simulation::Simulation(const SceneConfig& config) : config_(config) {
   state_.face_velocity.setZero(grid_->num_faces());
   bin_particles(*grid_, state_.particles, state_.bins);
   state_.cfl_speed = max_particle_velocity_component(state_.particles);
+}
+
+void Simulation::make_solvers() {
+  pressure_solver_ = make_linear_solver(config_.step.pressure_solver);
+  viscosity_solver_ = make_linear_solver(config_.step.viscosity_solver);
+  extrapolation_layers_ = config_.step.extrapolation_layers > 0
+                              ? config_.step.extrapolation_layers
+                              : static_cast<int>(std::ceil(config_.time.cfl)) + 2;
   // The density correction is a correction, not a constraint: a loose tolerance is enough.
   LinearSolverConfig density_solver = config_.step.pressure_solver;
   density_solver.tolerance = std::max(density_solver.tolerance, 1e-2);
   density_solver.on_nonconvergence = NonConvergencePolicy::kWarn;
   density_solver_ = make_linear_solver(density_solver);
+}
+
+void Simulation::set_parameters(const StepParams& step, const TimeParams& time) {
+  config_.step = step;
+  config_.time = time;
+  make_solvers();
 }
 
 FrameReport Simulation::advance_frame() {

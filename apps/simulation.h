@@ -54,6 +54,11 @@ class Simulation {
   FrameReport advance_frame();
 
   StateMeasures measure() const;
+
+  // Replaces the step and time parameters from the next substep on (the viewer's live controls:
+  // viscosity, PIC/FLIP, CFL, gravity, solvers), rebuilding the linear solvers. The state is
+  // kept; the grid, solids, density and seeding are not changed (a new Simulation does that).
+  void set_parameters(const StepParams& step, const TimeParams& time);
   // Mass of one particle [kg per metre of depth]: rho * cell area / particles per cell.
   double particle_mass() const { return particle_mass_; }
 
@@ -75,6 +80,8 @@ class Simulation {
   double particle_mass_ = 0.0;
   SimState state_;
   int frame_ = 0;
+
+  void make_solvers();  // from config_.step and config_.time
 };
 
 }  // namespace tide

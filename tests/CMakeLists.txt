@@ -39,9 +39,13 @@ tide_test_executable(tide_apps_tests
   apps/output_files_test.cpp
   apps/cli_test.cpp
   apps/frame_render_test.cpp
+  apps/fluid_edits_test.cpp
 )
 tide_test_executable(tide_scene_tests
   scenes/hydrostatic_test.cpp
   scenes/seed_scenes_test.cpp
   scenes/determinism_test.cpp
 )
+
+# The viewer test runs `tide view` under xvfb-run only when the viewer was built.
+target_compile_definitions(tide_apps_tests PRIVATE TIDE_HAVE_VIEWER=${TIDE_HAVE_VIEWER})

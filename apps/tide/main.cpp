@@ -18,6 +18,7 @@
 #include "apps/scene_config.h"
 #include "apps/stats_plot.h"
 #include "apps/video.h"
+#include "apps/viewer.h"
 #include "core/error.h"
 #include "grids/grid_factory.h"
 #include "solvers/linear_solver_registry.h"
@@ -86,6 +87,25 @@ frame; pressure iterations per frame; the largest relative pressure residual of 
 options:
   --out FILE              the PNG to write (default DIR/plot.png)
   --width PX              image width in pixels, 400..8192 (default 1200)
+)";
+
+constexpr const char* kViewHelp = R"(usage: tide view SCENE.yaml [options]
+
+Opens a window (GLFW, OpenGL 3, Dear ImGui) that runs the scene live: play, pause, single
+step, reset; a scene picker over the scene's folder; viscosity, PIC/FLIP and the FLIP ratio,
+CFL, gravity, the pressure solver and the resolution (restarts the scene); colour by speed,
+pressure or vorticity; per-stage timings and the frame rate. Drag in the picture to push the
+fluid, click to drop a disc of liquid.
+
+options:
+  --set KEY=VALUE         override a scene key (repeatable), as for tide run
+  --threads N             worker threads, 0 = all cores
+  --frames N              advance exactly N frames without vsync, print the frame rate, close
+  --screenshot FILE.png   with --frames: save the window as PNG after the last frame
+  --window WxH            window size in pixels (default 1280x800)
+
+Headless (no display), e.g. for tests: xvfb-run -a -s "-screen 0 1280x800x24" \
+  tide view SCENE.yaml --frames 60 --screenshot shot.png
 )";
 
 int parse_int(std::string_view flag, std::string_view text, int min_value) {
@@ -240,6 +260,47 @@ int cmd_plot(Args& args) {
   return 0;
 }
 
+int cmd_view(Args& args) {
+  tide::ViewerOptions options;
+  std::optional<std::string> scene;
+  while (!args.done()) {
+    const std::string a = args.words[args.next++];
+    if (a == "--help" || a == "-h") {
+      std::cout << kViewHelp;
+      return 0;
+    } else if (a == "--set") {
+      options.overrides.push_back(args.take_value(a));
+    } else if (a == "--threads") {
+      options.overrides.push_back("threads=" + std::to_string(parse_int(a, args.take_value(a), 0)));
+    } else if (a == "--frames") {
+      options.frames = parse_int(a, args.take_value(a), 1);
+    } else if (a == "--screenshot") {
+      options.screenshot = args.take_value(a);
+      if (options.screenshot->extension() != ".png")
+        throw InputError("--screenshot " + options.screenshot->string() +
+                         ": expected a file name ending in .png");
+    } else if (a == "--window") {
+      const std::string size = args.take_value(a);
+      const std::size_t x = size.find('x');
+      if (x == std::string::npos)
+        throw InputError("--window " + size + ": expected WIDTHxHEIGHT, e.g. 1280x800");
+      options.window_width = parse_int(a, std::string_view(size).substr(0, x), 320);
+      options.window_height = parse_int(a, std::string_view(size).substr(x + 1), 240);
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("tide view: unknown option '" + a + "' (see tide view --help)");
+    } else if (scene) {
+      throw InputError("tide view: one scene file expected, got '" + *scene + "' and '" + a + "'");
+    } else {
+      scene = a;
+    }
+  }
+  if (!scene) throw InputError("tide view: missing SCENE.yaml (see tide view --help)");
+  if (options.screenshot && options.frames == 0)
+    throw InputError("--screenshot needs --frames N (the frame after which to take it)");
+  options.scene = *scene;
+  return tide::run_viewer(options, std::cerr);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -254,6 +315,7 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmd_run(args);
     if (cmd == "bench") return cmd_bench(args);
     if (cmd == "plot") return cmd_plot(args);
+    if (cmd == "view") return cmd_view(args);
     if (cmd == "solvers") {
       for (std::string_view name : tide::linear_solver_names())
         std::cout << name << "\t" << tide::linear_solver_summary(name) << "\n";

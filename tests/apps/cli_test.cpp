@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "apps/colour_map.h"
 #include "apps/frame_render.h"
 #include "apps/line_chart.h"
 #include "apps/png_file.h"
@@ -699,6 +700,101 @@ TEST_F(CliTest, PlotBadInputExitsTwo) {
   const Result help = tide({"--help"});
   EXPECT_TRUE(contains(help.out, "tide plot DIR"));
   EXPECT_TRUE(contains(help.out, "tide view SCENE.yaml"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The viewer
+
+TEST_F(CliTest, ViewBadInputExitsTwo) {
+  expect_bad_input(tide({"view", "nowhere.yaml"}), {"nowhere.yaml"});
+  expect_bad_input(tide({"view"}), {"missing SCENE.yaml"});
+  expect_bad_input(tide({"view", kDamBreak, "--frames", "2", "--screenshot", "shot.jpg"}),
+                   {"--screenshot", ".png"});
+  expect_bad_input(tide({"view", kDamBreak, "--screenshot", "shot.png"}), {"--frames"});
+  expect_bad_input(tide({"view", kDamBreak, "--window", "big"}), {"--window"});
+  expect_bad_input(tide({"view", kDamBreak, "--set", "fluid.density=-1"}), {"fluid.density"});
+  const Result help = tide({"view", "--help"});
+  EXPECT_EQ(help.status, 0);
+  for (const std::string flag : {"--frames", "--screenshot", "--set", "--window", "xvfb-run"})
+    EXPECT_TRUE(contains(help.out, flag)) << flag;
+}
+
+// Pixels inside the simulation box of the picture in `shot` (placed at `x0, y0`, `width` px
+// wide) that have a colour of the viridis map: the particles, coloured by speed.
+struct FluidPixels {
+  std::vector<bool> mask;
+  long count = 0;
+  double mean_x = 0.0;  // [px from the box's left edge]
+};
+
+FluidPixels fluid_pixels(const tide::Image& shot, int x0, int y0, int width) {
+  std::vector<tide::Rgba> map;
+  for (int k = 0; k <= 255; ++k) map.push_back(tide::colour_at(tide::ColourMap::kViridis, k / 255.0));
+  const tide::FrameLayout l =
+      tide::frame_layout(tide::Box2{tide::Vec2(0, 0), tide::Vec2(2, 2)}, width);
+  FluidPixels f;
+  f.mask.assign(shot.pixels.size(), false);
+  for (int y = y0 + static_cast<int>(l.domain.y0); y < y0 + l.domain.y1; ++y)
+    for (int x = x0 + static_cast<int>(l.domain.x0); x < x0 + l.domain.x1; ++x) {
+      const tide::Rgba c = shot.at(x, y);
+      for (const tide::Rgba& m : map)
+        if (std::abs(c.r - m.r) + std::abs(c.g - m.g) + std::abs(c.b - m.b) <= 6) {
+          f.mask[static_cast<std::size_t>(y) * shot.width + x] = true;
+          ++f.count;
+          f.mean_x += x - x0 - l.domain.x0;
+          break;
+        }
+    }
+  if (f.count > 0) f.mean_x /= static_cast<double>(f.count);
+  return f;
+}
+
+TEST_F(CliTest, ViewerUnderXvfbShowsFluidThatMoves) {
+#if !TIDE_HAVE_VIEWER
+  GTEST_SKIP() << "this build has no viewer (CMake did not find libglfw3-dev / libimgui-dev)";
+#endif
+  if (!tide::find_on_path("xvfb-run"))
+    GTEST_SKIP() << "xvfb-run not found: install Debian's xvfb package (apt-get install xvfb "
+                    "xauth) to run the viewer under a virtual X server";
+  const std::vector<std::string> xvfb{"xvfb-run", "-a", "-s", "-screen 0 800x600x24"};
+  std::vector<FluidPixels> fluid;
+  double box_px = 0.0;
+  for (const int frames : {1, 30}) {
+    const fs::path shot = work_ / ("shot" + std::to_string(frames) + ".png");
+    const Result r = tide({"view", kDamBreak, "--set", "domain.resolution=[50,50]", "--threads",
+                           "1", "--frames", std::to_string(frames), "--screenshot", shot.string(),
+                           "--window", "800x600"},
+                          xvfb);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "view: " + std::to_string(frames) + " frames in")) << r.err;
+    EXPECT_TRUE(contains(r.err, "frames/s")) << r.err;
+    int x0 = 0, y0 = 0, width = 0, height = 0;
+    const std::size_t at = r.err.find("view: picture at");
+    ASSERT_NE(at, std::string::npos) << r.err;
+    ASSERT_EQ(std::sscanf(r.err.c_str() + at, "view: picture at x=%d y=%d, %d x %d", &x0, &y0,
+                          &width, &height),
+              4);
+    const tide::Image image = tide::read_png(shot);
+    ASSERT_EQ(image.width, 800);
+    ASSERT_EQ(image.height, 600);
+    ASSERT_LE(x0 + width, 800);
+    ASSERT_LE(y0 + height, 600);
+    fluid.push_back(fluid_pixels(image, x0, y0, width));
+    box_px = tide::frame_layout(tide::Box2{tide::Vec2(0, 0), tide::Vec2(2, 2)}, width).domain.width();
+  }
+  // Fluid appears: the 0.51 m square column covers 6.5% of the 2 m box (less the gaps between
+  // the jittered discs at this coarse grid); the same volume stays in the box.
+  const double box_area = box_px * box_px;
+  EXPECT_GT(fluid[0].count, 0.04 * box_area);
+  EXPECT_LT(fluid[0].count, 0.08 * box_area);
+  EXPECT_GT(fluid[1].count, 0.03 * box_area);
+  // ... and moves: after half a second the column has collapsed and surged right: the mean x
+  // of the fluid goes from half the column's width (0.26 m) past 0.5 m.
+  long changed = 0;
+  for (std::size_t i = 0; i < fluid[0].mask.size(); ++i) changed += fluid[0].mask[i] != fluid[1].mask[i];
+  EXPECT_GT(changed, 0.03 * box_area);
+  EXPECT_NEAR(fluid[0].mean_x, 0.255 / 2.0 * box_px, 0.05 / 2.0 * box_px);
+  EXPECT_GT(fluid[1].mean_x, 0.5 / 2.0 * box_px);
 }
 
 }  // namespace
