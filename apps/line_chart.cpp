@@ -127,8 +127,8 @@ void draw_line_chart(Image& image, const PixelRect& panel, const LineChart& char
   for (const Series& series : chart.series) {
     std::vector<Vec2> run;
     auto flush = [&] {
-      if (run.size() == 1) fill_disc(image, run[0], 1.0 * s, series.colour);
-      draw_polyline(image, run, 1.5 * s, series.colour);
+      if (run.size() == 1) fill_disc(image, run[0], std::max(1.0, 0.75 * s), series.colour);
+      draw_polyline(image, run, std::max(1.25, 0.75 * s), series.colour);
       run.clear();
     };
     for (std::size_t i = 0; i < series.x.size() && i < series.y.size(); ++i) {

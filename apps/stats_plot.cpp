@@ -93,7 +93,7 @@ Image plot_stats(const std::map<std::string, std::vector<double>>& columns,
                     {{"", time, after_first(column("substeps")), series_colour(0)}}});
   charts.push_back({"Pressure iterations per frame", t, "iterations",
                     {{"", time, after_first(column("pressure_iterations")), series_colour(0)}}});
-  charts.push_back({"Pressure residual (largest of the frame)", t, "||b-Ax|| / ||b||",
+  charts.push_back({"Pressure residual (largest per frame)", t, "||b-Ax|| / ||b||",
                     {{"", time, after_first(column("pressure_residual")), series_colour(3)}},
                     /*log_y=*/true});
   LineChart stages{"Wall time per stage", t, "ms per frame", {}};

@@ -434,6 +434,10 @@ void Viewer::print_summary(std::ostream& log) const {
                 static_cast<long long>(config_.grid.resolution[0]),
                 static_cast<long long>(config_.grid.resolution[1]));
   log << line;
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  log << "view: OpenGL " << (version ? version : "?") << " on " << (renderer ? renderer : "?")
+      << "\n";
   std::snprintf(line, sizeof(line), "view: picture at x=%d y=%d, %d x %d px of the window\n",
                 static_cast<int>(picture_x_), static_cast<int>(picture_y_), picture_.width,
                 picture_.height);
