@@ -68,7 +68,7 @@ void draw_colour_bar(Image& image, const FrameLayout& l, const ColourScale& scal
 Image render_frame(const FrameScene& scene, int width) {
   const FrameLayout l = frame_layout(scene.domain, width);
   Image image(l.width, l.height, kPageColour);
-  fill_rect(image, l.domain, kDomainColour);
+  fill_rect(image, l.domain, domain_colour(scene.scale.map));
   const Vec2 dmin = scene.domain.min;
   const double px_per_m = l.domain.width() / scene.domain.size().x();
   auto to_px = [&](const Vec2& x) {

@@ -38,6 +38,14 @@ FrameLayout frame_layout(const Box2& domain, int width);
 
 inline constexpr Rgba kPageColour{255, 255, 255, 255};
 inline constexpr Rgba kDomainColour{243, 245, 248, 255};  // the empty inside of the domain
+// Behind a diverging map, whose middle (zero) is a light grey that a light background would
+// hide: a dark one.
+inline constexpr Rgba kDarkDomainColour{46, 48, 54, 255};
+
+// The empty inside of the domain behind particles coloured by `map`.
+constexpr Rgba domain_colour(ColourMap map) {
+  return map == ColourMap::kCoolWarm ? kDarkDomainColour : kDomainColour;
+}
 inline constexpr Rgba kSolidColour{128, 128, 132, 255};
 inline constexpr Rgba kInkColour{40, 40, 40, 255};
 

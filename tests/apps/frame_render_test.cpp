@@ -159,6 +159,19 @@ TEST_F(RenderFrame, SmallPicturesStillShowEveryBlock) {
   EXPECT_EQ(p.at_world(1.0, 0.3), kDomainColour);
 }
 
+TEST_F(RenderFrame, DivergingMapsGetADarkBackgroundSoThatZeroShows) {
+  FrameScene scene{.domain = domain_,
+                   .positions = positions_,
+                   .values = values_,
+                   .particle_radius = 0.0075,
+                   .scale = ColourScale{ColourMap::kCoolWarm, -3.0, 3.0, "vorticity [1/s]"}};
+  const Picture p{frame_layout(domain_, 800), render_frame(scene, 800), domain_};
+  EXPECT_EQ(p.at_world(0.4, 0.4), colour_at(ColourMap::kCoolWarm, 0.5));  // value 0
+  EXPECT_EQ(p.at_world(1.35, 0.65), colour_at(ColourMap::kCoolWarm, 1.0));
+  EXPECT_EQ(p.at_world(1.0, 0.3), kDarkDomainColour);
+  EXPECT_GT(colour_distance(colour_at(ColourMap::kCoolWarm, 0.5), kDarkDomainColour), 300);
+}
+
 TEST(Raster, DiscCoverageIsAntialiased) {
   Image image(20, 20, Rgba{255, 255, 255, 255});
   fill_disc(image, Vec2(10.0, 10.0), 4.0, Rgba{0, 0, 0, 255});
