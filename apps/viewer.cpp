@@ -405,7 +405,7 @@ bool Viewer::frame() {
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   draw_picture(fb_width, fb_height);
-  if (!scripted) handle_mouse();
+  handle_mouse();  // also in scripted runs: a script may drive the mouse (xdotool)
   draw_controls();
   ImGui::Render();
   glViewport(0, 0, fb_width, fb_height);
