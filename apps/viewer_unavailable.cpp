@@ -5,8 +5,8 @@
 #include "apps/viewer.h"
 #include "core/error.h"
 
-#ifndef TIDE_VIEWER_MISSING
-#define TIDE_VIEWER_MISSING "the viewer's libraries"
+#ifndef TIDE_VIEWER_WHY
+#define TIDE_VIEWER_WHY "CMake did not find GLFW, OpenGL or Dear ImGui"
 #endif
 
 namespace tide {
@@ -14,11 +14,8 @@ namespace tide {
 bool viewer_available() { return false; }
 
 int run_viewer(const ViewerOptions&, std::ostream&) {
-  throw NotImplementedError(
-      std::string("tide view: this build has no viewer: CMake did not find ") +
-      TIDE_VIEWER_MISSING +
-      ". Install them (Debian 12: apt-get install libglfw3-dev libimgui-dev libgl-dev) and "
-      "rebuild (cmake -S . -B build && cmake --build build).");
+  throw NotImplementedError(std::string("tide view: this build has no viewer: ") +
+                            TIDE_VIEWER_WHY + " (cmake -S . -B build && cmake --build build)");
 }
 
 }  // namespace tide
