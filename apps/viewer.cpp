@@ -144,6 +144,7 @@ void Viewer::load(const fs::path& scene) {
   SceneConfig loaded = load_scene_config(scene, options_.overrides);
   scene_file_ = scene;
   config_ = std::move(loaded);
+  field_ = static_cast<int>(config_.output.render_field);  // the scene's own choice first
   reset();
 }
 
