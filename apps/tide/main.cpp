@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -16,8 +17,12 @@
 
 #include "apps/bench.h"
 #include "apps/bench_solvers.h"
+#include "apps/png_file.h"
 #include "apps/run_scene.h"
 #include "apps/scene_config.h"
+#include "apps/stats_plot.h"
+#include "apps/video.h"
+#include "apps/viewer.h"
 #include "core/error.h"
 #include "grids/grid_factory.h"
 #include "solvers/linear_solver_registry.h"
@@ -33,6 +38,8 @@ usage:
   tide run --schema                 print every scene key with type, unit and default
   tide bench SCENE.yaml [options]   time a scene at several thread counts, per stage
   tide bench-solvers [options]      time every linear solver on dam-break and tank systems
+  tide plot DIR [options]           draw DIR/stats.csv of a run as DIR/plot.png
+  tide view SCENE.yaml [options]    watch and steer a scene live in a window
   tide solvers                      list the registered linear solvers
   tide grids                        list the registered grid types
   tide CMD --help                   the options of CMD
@@ -50,11 +57,17 @@ options:
                           e.g. --set domain.resolution=[128,128] --set method.transfer=pic
                           (repeatable; applied in order, before the flags above)
   --particle-format F     vtp | csv | none (output.particle_format)
+  --render F              png | none (output.render): png writes DIR/frames/NNNNN.png
+                          (size: --set output.render_width=PX, default 800)
+  --video FILE            FILE.mp4 or FILE.gif assembled from the frames by ffmpeg after the
+                          run (implies --render png; without ffmpeg the run still succeeds
+                          and says how to get it)
   --quiet                 no progress on stderr
   --schema                print every scene key and exit
 
 writes DIR/scene.yaml (the resolved scene), DIR/stats.csv (one row per frame) and
-DIR/particles/NNNNN.vtp (or .csv) for every output.every-th frame, frame 0 the initial state.
+DIR/particles/NNNNN.vtp (or .csv) for every output.every-th frame, frame 0 the initial state;
+with --render png also DIR/frames/NNNNN.png for the same frames.
 )";
 
 constexpr const char* kBenchHelp = R"(usage: tide bench SCENE.yaml [options]
@@ -101,6 +114,36 @@ std::vector<std::string> split_list(const std::string& list) {
   }
   return items;
 }
+constexpr const char* kPlotHelp = R"(usage: tide plot DIR [options]
+
+Draws DIR/stats.csv (written by tide run) as one PNG of six panels against simulated time:
+kinetic, potential and total energy [J/m]; fluid volume drift [% of frame 0]; substeps per
+frame; pressure iterations per frame; the largest relative pressure residual of each frame
+(log axis); wall time per stage [ms per frame].
+
+options:
+  --out FILE              the PNG to write (default DIR/plot.png)
+  --width PX              image width in pixels, 400..8192 (default 1200)
+)";
+
+constexpr const char* kViewHelp = R"(usage: tide view SCENE.yaml [options]
+
+Opens a window (GLFW, OpenGL 3, Dear ImGui) that runs the scene live: play, pause, single
+step, reset; a scene picker over the scene's folder; viscosity, PIC/FLIP and the FLIP ratio,
+CFL, gravity, the pressure solver and the resolution (restarts the scene); colour by speed,
+pressure or vorticity; per-stage timings and the frame rate. Drag in the picture to push the
+fluid, click to drop a disc of liquid.
+
+options:
+  --set KEY=VALUE         override a scene key (repeatable), as for tide run
+  --threads N             worker threads, 0 = all cores
+  --frames N              advance exactly N frames without vsync, print the frame rate, close
+  --screenshot FILE.png   with --frames: save the window as PNG after the last frame
+  --window WxH            window size in pixels (default 1280x800)
+
+Headless (no display), e.g. for tests: xvfb-run -a -s "-screen 0 1280x800x24" \
+  tide view SCENE.yaml --frames 60 --screenshot shot.png
+)";
 
 int parse_int(std::string_view flag, std::string_view text, int min_value) {
   int value = 0;
@@ -156,6 +199,11 @@ int cmd_run(Args& args) {
       flag_overrides.push_back("threads=" + std::to_string(parse_int(a, args.take_value(a), 0)));
     } else if (a == "--particle-format") {
       flag_overrides.push_back("output.particle_format=" + yaml_literal(args.take_value(a)));
+    } else if (a == "--render") {
+      flag_overrides.push_back("output.render=" + yaml_literal(args.take_value(a)));
+    } else if (a == "--video") {
+      options.video = args.take_value(a);
+      (void)tide::video_format(*options.video, "--video");  // bad names fail before the run
     } else if (a == "--set") {
       overrides.push_back(args.take_value(a));
     } else if (a == "--quiet") {
@@ -170,7 +218,8 @@ int cmd_run(Args& args) {
   }
   if (!scene) throw InputError("tide run: missing SCENE.yaml (see tide run --help)");
   overrides.insert(overrides.end(), flag_overrides.begin(), flag_overrides.end());
-  const tide::SceneConfig config = tide::load_scene_config(*scene, overrides);
+  tide::SceneConfig config = tide::load_scene_config(*scene, overrides);
+  if (options.video) config.output.render = tide::RenderFormat::kPng;
   try {
     tide::run_scene(config, options, std::cerr);
   } catch (const tide::NotImplementedError& e) {
@@ -273,6 +322,81 @@ int cmd_bench(Args& args) {
   return 0;
 }
 
+int cmd_plot(Args& args) {
+  std::optional<std::string> dir, out;
+  int width = 1200;
+  while (!args.done()) {
+    const std::string a = args.words[args.next++];
+    if (a == "--help" || a == "-h") {
+      std::cout << kPlotHelp;
+      return 0;
+    } else if (a == "--out") {
+      out = args.take_value(a);
+    } else if (a == "--width") {
+      width = parse_int(a, args.take_value(a), 400);
+      if (width > 8192) throw InputError("--width " + std::to_string(width) + ": expected at most 8192");
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("tide plot: unknown option '" + a + "' (see tide plot --help)");
+    } else if (dir) {
+      throw InputError("tide plot: one run directory expected, got '" + *dir + "' and '" + a + "'");
+    } else {
+      dir = a;
+    }
+  }
+  if (!dir) throw InputError("tide plot: missing DIR, a tide run output directory (see tide plot --help)");
+  const std::filesystem::path stats = std::filesystem::path(*dir) / "stats.csv";
+  const std::filesystem::path file = out ? std::filesystem::path(*out) : std::filesystem::path(*dir) / "plot.png";
+  const tide::Image image = tide::plot_stats(tide::read_stats_csv(stats), stats, width);
+  try {
+    tide::write_png(file, image);
+  } catch (const std::runtime_error& e) {
+    throw InputError("--out " + file.string() + ": " + e.what());
+  }
+  std::cout << "plot: " << file.string() << "\n";
+  return 0;
+}
+
+int cmd_view(Args& args) {
+  tide::ViewerOptions options;
+  std::optional<std::string> scene;
+  while (!args.done()) {
+    const std::string a = args.words[args.next++];
+    if (a == "--help" || a == "-h") {
+      std::cout << kViewHelp;
+      return 0;
+    } else if (a == "--set") {
+      options.overrides.push_back(args.take_value(a));
+    } else if (a == "--threads") {
+      options.overrides.push_back("threads=" + std::to_string(parse_int(a, args.take_value(a), 0)));
+    } else if (a == "--frames") {
+      options.frames = parse_int(a, args.take_value(a), 1);
+    } else if (a == "--screenshot") {
+      options.screenshot = args.take_value(a);
+      if (options.screenshot->extension() != ".png")
+        throw InputError("--screenshot " + options.screenshot->string() +
+                         ": expected a file name ending in .png");
+    } else if (a == "--window") {
+      const std::string size = args.take_value(a);
+      const std::size_t x = size.find('x');
+      if (x == std::string::npos)
+        throw InputError("--window " + size + ": expected WIDTHxHEIGHT, e.g. 1280x800");
+      options.window_width = parse_int(a, std::string_view(size).substr(0, x), 320);
+      options.window_height = parse_int(a, std::string_view(size).substr(x + 1), 240);
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("tide view: unknown option '" + a + "' (see tide view --help)");
+    } else if (scene) {
+      throw InputError("tide view: one scene file expected, got '" + *scene + "' and '" + a + "'");
+    } else {
+      scene = a;
+    }
+  }
+  if (!scene) throw InputError("tide view: missing SCENE.yaml (see tide view --help)");
+  if (options.screenshot && options.frames == 0)
+    throw InputError("--screenshot needs --frames N (the frame after which to take it)");
+  options.scene = *scene;
+  return tide::run_viewer(options, std::cerr);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -293,6 +417,8 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmd_run(args);
     if (cmd == "bench") return cmd_bench(args);
     if (cmd == "bench-solvers") return cmd_bench_solvers(args);
+    if (cmd == "plot") return cmd_plot(args);
+    if (cmd == "view") return cmd_view(args);
     if (cmd == "solvers") {
       // One line each: name, summary, and the parameters (scene keys solver.*.NAME.PARAMETER)
       // with their defaults.
