@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include <Eigen/SparseCholesky>
 
@@ -21,6 +22,7 @@ enum Label : std::uint8_t { kExterior = 0, kInterior = 1, kDirichlet = 2 };
 
 // Cells per task of the lattice loops (whole rows of the lattice per task).
 constexpr std::size_t kCellsPerTask = 16384;
+constexpr std::size_t kZeroChunk = 65536;  // entries zeroed per task
 
 // One level of one lattice. Arrays are padded: one halo cell before and two after each axis
 // (site (i, j) at (i + 1) + (j + 1) * stride), so stencils, restriction and prolongation never
@@ -47,15 +49,18 @@ struct Level {
     ny = cells_y;
     stride = nx + 3;
     const std::size_t n = static_cast<std::size_t>(stride) * (ny + 3);
+    // Zeroed in parallel chunks: on a 1024^2 lattice these are 15 arrays of a million entries.
+    auto zero = [n](auto& v) {
+      using T = typename std::decay_t<decltype(v)>::value_type;
+      if (v.size() != n) v.resize(n);
+      parallel_for((n + kZeroChunk - 1) / kZeroChunk, [&](std::size_t c) {
+        std::fill(v.begin() + c * kZeroChunk, v.begin() + std::min(n, (c + 1) * kZeroChunk), T{0});
+      }, 1);
+    };
     for (auto* v : {&diag, &inv_diag, &east, &north, &edge_x, &edge_y, &excess, &parent_extra, &x,
-                    &b, &r}) {
-      if (v->size() == n) std::fill(v->begin(), v->end(), 0.0);
-      else v->assign(n, 0.0);
-    }
-    for (auto* v : {&active, &label, &near_row, &near}) {
-      if (v->size() == n) std::fill(v->begin(), v->end(), std::uint8_t{0});
-      else v->assign(n, 0);
-    }
+                    &b, &r})
+      zero(*v);
+    for (auto* v : {&active, &label, &near_row, &near}) zero(*v);
     band.clear();
   }
   std::size_t rows_per_task() const {
@@ -138,9 +143,9 @@ struct Level {
         near[k] = jj < 0 || jj >= ny || near_row[at(i, jj)];
       }
     });
-    for (Index j = 0; j < ny; ++j)
-      for (Index i = 0; i < nx; ++i)
-        if (active[at(i, j)] && near[at(i, j)]) band.push_back(at(i, j));
+    // Halo sites are inactive, so the active sites in increasing padded index are the
+    // lexicographic order.
+    band = parallel_collect<Index>(active.size(), [&](std::size_t k) { return active[k] && near[k]; });
   }
 };
 
@@ -367,16 +372,18 @@ void MgpcgSolver::build(const SparseMatrix& a, const SystemLayout& layout) {
   };
   row_lattice_.resize(n);
   row_site_.resize(n);
-  for (Index row = 0; row < n; ++row) {
+  parallel_for(static_cast<std::size_t>(n), [&](std::size_t row) {
     const auto [q, k] = locate(layout.row_element[row]);
     row_lattice_[row] = q;
     row_site_[row] = k;
-  }
+  }, 8192);
   // The finest operator is A, read onto its lattice.
   const int* outer = a.outerIndexPtr();
   const int* inner = a.innerIndexPtr();
   const double* value = a.valuePtr();
-  for (Index row = 0; row < n; ++row) {
+  // Each row writes only its own site (rows in parallel).
+  parallel_for(static_cast<std::size_t>(n), [&](std::size_t row_index) {
+    const Index row = static_cast<Index>(row_index);
     Level& fine = lattices_[row_lattice_[row]]->levels[0];
     const Index k = row_site_[row];
     fine.active[k] = 1;
@@ -395,7 +402,7 @@ void MgpcgSolver::build(const SparseMatrix& a, const SystemLayout& layout) {
     if (!(fine.diag[k] > 0.0))
       throw SimulationError("mgpcg: row " + std::to_string(row) + " has no positive diagonal");
     fine.inv_diag[k] = 1.0 / fine.diag[k];
-  }
+  }, 8192);
   for (Index row : layout.pinned_rows)
     lattices_[row_lattice_[row]]->levels[0].label[row_site_[row]] = kDirichlet;
 
@@ -408,9 +415,7 @@ void MgpcgSolver::build(const SparseMatrix& a, const SystemLayout& layout) {
     if (w == nullptr || w->size() != mac->num_faces())
       throw InputError("mgpcg: a cell system needs the face open fractions in its layout");
     const Vec2 h = mac->spacing();
-    for (Index j = 0; j < ny; ++j)
-      for (Index i = 0; i < nx; ++i) {
-        const Index k = fine.at(i, j);
+    fine.for_each_site([&](Index i, Index j, Index k) {
         if (i + 1 < nx) fine.edge_x[k] = (*w)[mac->x_face(i + 1, j)] * h.y() / h.x();
         if (j + 1 < ny) fine.edge_y[k] = (*w)[mac->y_face(i, j + 1)] * h.x() / h.y();
         if (fine.label[k] == kExterior) {
@@ -418,7 +423,7 @@ void MgpcgSolver::build(const SparseMatrix& a, const SystemLayout& layout) {
           for (const CellFace& cf : mac->cell_faces(c))
             if ((*w)[cf.face] > 0.0) fine.label[k] = kDirichlet;
         }
-      }
+    });
   } else {
     // Face systems: the couplings of A, and the part of the diagonal they do not balance (the
     // identity and the Dirichlet terms of solid neighbours).
