@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 
 #include "grids/grid_dispatch.h"
+#include "core/parallel.h"
 #include "solvers/csr_builder.h"
 #include "grids/mac_grid.h"
 
@@ -38,31 +40,31 @@ ViscositySystem viscosity_system(const G& grid, const SolidGeometry& solids, con
   ViscositySystem sys;
   const FaceField& w = solids.face_fluid_fraction;
   const Index faces = grid.num_faces();
-  // Unknowns: open faces of fluid cells, in increasing face id.
-  std::vector<Index> face_row(faces, -1);
-  for (CellId c = 0; c < grid.num_cells(); ++c) {
-    if (phi[c] >= 0.0) continue;
+  // Unknowns: open faces of fluid cells, in increasing face id (marked in parallel: two cells
+  // marking their shared face store the same 1, atomically).
+  std::vector<std::uint8_t> unknown(faces, 0);
+  parallel_for(static_cast<std::size_t>(grid.num_cells()), [&](std::size_t ci) {
+    const CellId c = static_cast<CellId>(ci);
+    if (phi[c] >= 0.0) return;
     for (const CellFace& cf : grid.cell_faces(c))
-      if (w[cf.face] > 0.0 && face_row[cf.face] < 0) {
-        face_row[cf.face] = 0;
-        sys.row_face.push_back(cf.face);
-      }
-  }
-  std::sort(sys.row_face.begin(), sys.row_face.end());
-  for (std::size_t row = 0; row < sys.row_face.size(); ++row)
-    face_row[sys.row_face[row]] = static_cast<Index>(row);
+      if (w[cf.face] > 0.0)
+        std::atomic_ref<std::uint8_t>(unknown[cf.face]).store(1, std::memory_order_relaxed);
+  }, 8192);
+  sys.row_face = parallel_collect<FaceId>(static_cast<std::size_t>(faces),
+                                          [&](std::size_t f) { return unknown[f] != 0; });
   const Index n = static_cast<Index>(sys.row_face.size());
+  std::vector<Index> face_row(faces, -1);
+  parallel_for(static_cast<std::size_t>(n),
+               [&](std::size_t row) { face_row[sys.row_face[row]] = static_cast<Index>(row); });
   const double nu_dt = params.viscosity / params.density * dt;
   sys.rhs.resize(n);
+  parallel_for(static_cast<std::size_t>(n), [&](std::size_t row) { sys.rhs[row] = u[sys.row_face[row]]; });
   // Rows in increasing face id.
-  CsrBuilder csr(n);
-  for (Index row = 0; row < n; ++row) {
+  sys.matrix = build_csr_parallel(n, [&](Index row, CsrBuilder::RowEntries& entries) {
     const FaceId f = sys.row_face[row];
     const Vec2 xf = grid.face_center(f);
-    std::array<std::pair<Index, double>, CsrBuilder::kMaxRowEntries> entries;
     int count = 0;
     double diagonal = 1.0;
-    double rhs = u[f];
     for (FaceId nb : grid.face_neighbors(f)) {
       const double c = nu_dt / (grid.face_center(nb) - xf).squaredNorm();
       if (face_row[nb] >= 0) {
@@ -75,10 +77,8 @@ ViscositySystem viscosity_system(const G& grid, const SolidGeometry& solids, con
     if (params.no_slip_walls)
       for (double spacing : missing_wall_spacings(grid, f)) diagonal += 2.0 * nu_dt / (spacing * spacing);
     entries[count++] = {row, diagonal};
-    csr.add_row(entries, count);
-    sys.rhs[row] = rhs;
-  }
-  sys.matrix = csr.finish();
+    return count;
+  });
   return sys;
 }
 
