@@ -24,20 +24,22 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
   const Index n = static_cast<Index>(sys.row_cell.size());
   if (n == 0) return stats;
 
-  // Relative particle density at cell centres (serial scatter in bin order: deterministic).
+  // Relative particle density at cell centres: a scatter in a fixed order (column stripes on
+  // the MAC grid, bin order otherwise), so the sums do not depend on the thread count.
   CellField density = CellField::Zero(grid.num_cells());
-  with_concrete_grid(grid, [&](const auto& g) {
-    for (Index p : s.bins.order) {
-      const Stencil st = g.cell_stencil(s.particles.position[p]);
-      for (int k = 0; k < st.count; ++k) density[st.id[k]] += st.weight[k];
-    }
-  });
+  auto splat = [&](const auto& g, Index p) {
+    const Stencil st = g.cell_stencil(s.particles.position[p]);
+    for (int k = 0; k < st.count; ++k) density[st.id[k]] += st.weight[k];
+  };
+  if (const auto* mac = dynamic_cast<const MacGrid*>(&grid))
+    for_each_particle_in_column_stripes(*mac, s.bins, [&](Index p) { splat(*mac, p); });
+  else
+    for (Index p : s.bins.order) splat(grid, p);
   density /= params.rest_per_cell;
 
   const FaceField& w = solids.face_fluid_fraction;
-  double interior_sum = 0.0;
-  Index interior_count = 0;
-  for (Index row = 0; row < n; ++row) {
+  std::vector<std::uint8_t> interior(n, 0);
+  parallel_for(static_cast<std::size_t>(n), [&](std::size_t row) {
     const CellId c = sys.row_cell[row];
     bool surface = false;
     for (const CellFace& cf : grid.cell_faces(c)) {
@@ -46,14 +48,15 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
       surface = surface || (nb != kNoCell && sys.cell_row[nb] < 0);
     }
     double error = density[c] - 1.0;
-    if (surface) {
-      error = std::max(error, 0.0);
-    } else {
-      interior_sum += density[c];
-      ++interior_count;
-    }
-    sys.rhs[row] = params.strength * grid.cell_volume(c) * error;
-  }
+    if (surface) error = std::max(error, 0.0);
+    interior[row] = surface ? 0 : 1;
+    sys.rhs[static_cast<Index>(row)] = params.strength * grid.cell_volume(c) * error;
+  }, 4096);
+  const double interior_sum = parallel_sum(static_cast<std::size_t>(n), [&](std::size_t row) {
+    return interior[row] ? density[sys.row_cell[row]] : 0.0;
+  });
+  const double interior_count = parallel_sum(
+      static_cast<std::size_t>(n), [&](std::size_t row) { return interior[row] ? 1.0 : 0.0; });
   stats.mean_interior_density = interior_count > 0 ? interior_sum / interior_count : 0.0;
   make_rhs_consistent(sys);
 
