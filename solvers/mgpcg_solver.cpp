@@ -463,22 +463,9 @@ void MgpcgSolver::apply_preconditioner(const Eigen::VectorXd& r, Eigen::VectorXd
 SolveReport MgpcgSolver::solve_scaled(const SparseMatrix& a, const SystemLayout& layout,
                                       const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                       double tolerance_scale) {
-  SolveReport report;
-  const double b_norm = std::sqrt(pcg::dot(b, b));
-  if (b_norm == 0.0) {
-    x.setZero();
-    return report;
-  }
-  Stopwatch setup;
-  build(a, layout);
-  report.setup_ms = setup.elapsed_ms();
-
-  Stopwatch solve;
-  pcg::solve(a, b, config_.tolerance * tolerance_scale * b_norm, config_.max_iterations,
-             [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { apply_preconditioner(r, z); }, x,
-             report);
-  report.solve_ms = solve.elapsed_ms();
-  return report;
+  return pcg::solve_timed(
+      config_, a, b, x, tolerance_scale, [&] { build(a, layout); },
+      [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { apply_preconditioner(r, z); });
 }
 
 }  // namespace tide

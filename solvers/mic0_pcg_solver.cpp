@@ -112,21 +112,9 @@ void Mic0PcgSolver::apply_preconditioner(const SparseMatrix& a, const Eigen::Vec
 SolveReport Mic0PcgSolver::solve_scaled(const SparseMatrix& a, const SystemLayout& /*layout*/,
                                         const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                         double tolerance_scale) {
-  SolveReport report;
-  const double b_norm = std::sqrt(pcg::dot(b, b));
-  if (b_norm == 0.0) {
-    x.setZero();
-    return report;
-  }
-  Stopwatch setup;
-  factor(a);
-  report.setup_ms = setup.elapsed_ms();
-  Stopwatch solve;
-  pcg::solve(a, b, config_.tolerance * tolerance_scale * b_norm, config_.max_iterations,
-             [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { apply_preconditioner(a, r, z); },
-             x, report);
-  report.solve_ms = solve.elapsed_ms();
-  return report;
+  return pcg::solve_timed(
+      config_, a, b, x, tolerance_scale, [&] { factor(a); },
+      [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { apply_preconditioner(a, r, z); });
 }
 
 }  // namespace tide

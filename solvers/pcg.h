@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "core/parallel.h"
+#include "core/timer.h"
 #include "solvers/linear_solver.h"
 
 namespace tide::pcg {
@@ -94,6 +95,29 @@ void solve(const SparseMatrix& a, const Eigen::VectorXd& b, double target, int m
   }
   report.residual = r_norm / std::sqrt(dot(b, b));
   report.converged = r_norm <= target;
+}
+
+// A whole preconditioned solve as a LinearSolver reports it: x = 0 for b = 0; otherwise
+// setup() (timed as setup_ms, e.g. a factorisation or a multigrid hierarchy), then PCG to
+// ||r|| <= tolerance * tolerance_scale * ||b|| (timed as solve_ms).
+template <class Setup, class Precondition>
+SolveReport solve_timed(const LinearSolverConfig& config, const SparseMatrix& a,
+                        const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance_scale,
+                        Setup&& setup, Precondition&& precondition) {
+  SolveReport report;
+  const double b_norm = std::sqrt(dot(b, b));
+  if (b_norm == 0.0) {
+    x.setZero();
+    return report;
+  }
+  Stopwatch setup_clock;
+  setup();
+  report.setup_ms = setup_clock.elapsed_ms();
+  Stopwatch solve_clock;
+  solve(a, b, config.tolerance * tolerance_scale * b_norm, config.max_iterations, precondition, x,
+        report);
+  report.solve_ms = solve_clock.elapsed_ms();
+  return report;
 }
 
 }  // namespace tide::pcg
