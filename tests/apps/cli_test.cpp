@@ -163,6 +163,19 @@ class CliTest : public ::testing::Test {
     fs::create_directories(work_);
     ASSERT_TRUE(fs::exists(tide_executable())) << tide_executable();
   }
+  // Runs zero frames into work_/name and expects the output exactly there.
+  void expect_out_dir_taken_literally(const std::string& name) {
+    const Result r =
+        tide({"run", kDamBreak, "--frames", "0", "--out", name, "--set", kSmall, "--quiet"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(work_ / name / "stats.csv"))
+        << "output went elsewhere; --out '" << visible(name) << "', work dir holds: "
+        << [&] {
+             std::string all;
+             for (const std::string& f : files_in(work_)) all += " '" + visible(f) + "'";
+             return all;
+           }();
+  }
   void TearDown() override { fs::remove_all(root_); }
 
   // Runs `tide ARGS...` in work_ with stdin from /dev/null; `wrapper` (a command such as
@@ -553,31 +566,11 @@ TEST_F(CliTest, QuietSilencesStderrOnSuccess) {
 // --out is a path, taken literally
 
 TEST_F(CliTest, OutDirWithBackslashIsTakenLiterally) {
-  const std::string name = "dir\\tname";  // a backslash, then 't': not a TAB
-  const Result r =
-      tide({"run", kDamBreak, "--frames", "0", "--out", name, "--set", kSmall, "--quiet"});
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(fs::exists(work_ / name / "stats.csv"))
-      << "output went elsewhere; --out '" << visible(name) << "', work dir holds: "
-      << [&] {
-           std::string all;
-           for (const std::string& f : files_in(work_)) all += " '" + visible(f) + "'";
-           return all;
-         }();
+  expect_out_dir_taken_literally("dir\\tname");  // a backslash, then 't': not a TAB
 }
 
 TEST_F(CliTest, OutDirWithDoubleQuoteIsTakenLiterally) {
-  const std::string name = "say\"cheese";
-  const Result r =
-      tide({"run", kDamBreak, "--frames", "0", "--out", name, "--set", kSmall, "--quiet"});
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(fs::exists(work_ / name / "stats.csv"))
-      << "output went elsewhere; --out '" << visible(name) << "', work dir holds: "
-      << [&] {
-           std::string all;
-           for (const std::string& f : files_in(work_)) all += " '" + visible(f) + "'";
-           return all;
-         }();
+  expect_out_dir_taken_literally("say\"cheese");
 }
 
 // ---------------------------------------------------------------------------------------------
