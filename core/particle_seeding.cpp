@@ -35,6 +35,27 @@ Vec2 stratum_jitter(std::uint64_t seed, long long i, long long j, int stratum) {
   return {to_unit(h), to_unit(mix64(h))};
 }
 
+bool strictly_inside(const Box2& box, const Vec2& x) {
+  return x.x() > box.min.x() && x.x() < box.max.x() && x.y() > box.min.y() && x.y() < box.max.y();
+}
+
+// A jittered point's offset from its stratum's centre, from the stratum's two uniform numbers
+// u: uniform over the stratum (half sizes half_stratum) along each axis, except along an axis
+// on which open air (inside the domain, outside the region) lies within a cell of the centre,
+// where the offset is 0 (the header says why). A domain wall is not air: the liquid's level set
+// mirrors the particles across it, so jitter towards a wall leaves the surface flat.
+Vec2 jitter_offset(const Shape& region, const Box2& domain, const Vec2& centre,
+                   const Vec2& cell_size, const Vec2& half_stratum, const Vec2& u) {
+  Vec2 offset((2.0 * u.x() - 1.0) * half_stratum.x(), (2.0 * u.y() - 1.0) * half_stratum.y());
+  auto open_air = [&](const Vec2& x) { return strictly_inside(domain, x) && !region.contains(x); };
+  for (int axis = 0; axis < 2; ++axis) {
+    Vec2 step = Vec2::Zero();
+    step[axis] = cell_size[axis];
+    if (open_air(centre + step) || open_air(centre - step)) offset[axis] = 0.0;
+  }
+  return offset;
+}
+
 int strata_per_axis(int per_cell) {
   const long long s = per_cell > 0 ? std::llround(std::sqrt(static_cast<double>(per_cell))) : 0;
   if (per_cell <= 0 || s * s != per_cell) {
@@ -45,9 +66,6 @@ int strata_per_axis(int per_cell) {
   return static_cast<int>(s);
 }
 
-bool strictly_inside(const Box2& box, const Vec2& x) {
-  return x.x() > box.min.x() && x.x() < box.max.x() && x.y() > box.min.y() && x.y() < box.max.y();
-}
 
 struct CellRange {
   long long i0, i1, j0, j1;  // inclusive; empty when i0 > i1 or j0 > j1
@@ -100,13 +118,18 @@ void for_each_candidate(const Box2& domain, const Vec2& cell_size, const Vec2& c
   const bool jittered = params.pattern == SeedingPattern::kJittered;
   const std::optional<Box2> bounds = region.shape.bounds();
   const CellRange range = cells_over(domain, cell_size, cells, bounds.value_or(domain));
+  const Vec2 half_stratum = cell_size / (2.0 * s);
   for (long long j = range.j0; j <= range.j1; ++j) {
     for (long long i = range.i0; i <= range.i1; ++i) {
       for (int b = 0; b < s; ++b) {
         for (int a = 0; a < s; ++a) {
-          const Vec2 u = jittered ? stratum_jitter(params.seed, i, j, b * s + a) : Vec2(0.5, 0.5);
-          const Vec2 x(domain.min.x() + (static_cast<double>(i) + (a + u.x()) / s) * cell_size.x(),
-                       domain.min.y() + (static_cast<double>(j) + (b + u.y()) / s) * cell_size.y());
+          const Vec2 centre(
+              domain.min.x() + (static_cast<double>(i) + (a + 0.5) / s) * cell_size.x(),
+              domain.min.y() + (static_cast<double>(j) + (b + 0.5) / s) * cell_size.y());
+          Vec2 x = centre;
+          if (jittered)
+            x += jitter_offset(region.shape, domain, centre, cell_size, half_stratum,
+                               stratum_jitter(params.seed, i, j, b * s + a));
           if (!region.shape.contains(x) || !strictly_inside(domain, x)) continue;
           if (!visit(x)) return;
         }

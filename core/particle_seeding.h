@@ -10,8 +10,15 @@
 namespace tide {
 
 enum class SeedingPattern {
-  kJittered,  // one particle per stratum at a uniformly random place in it
-  kLattice,   // one particle at each stratum's centre
+  // One particle per stratum at a uniformly random place in it, except along an axis on which
+  // open air (inside the domain, outside the region) is within a cell of the stratum's centre:
+  // there the particle keeps the centre's coordinate. A jitter across a free surface makes the
+  // seeded surface rough: the liquid level set of a jittered 0.5 m pool (200 x 200, 4 per cell)
+  // then varies by 0.087 h (std) between columns, against 0.01 h without it, and gravity turns
+  // that roughness into a 0.028 m/s grid-scale wave in the first 0.1 s (README, "Hard cases",
+  // the resting pools). A domain wall is not air (the level set mirrors particles across it).
+  kJittered,
+  kLattice,  // one particle at each stratum's centre
 };
 
 struct SeedingParams {

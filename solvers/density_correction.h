@@ -14,7 +14,10 @@
 // replaced by the kernel's mass over the cells of c's 3 x 3 block that can hold liquid (not air,
 // not the particle-free band the level set's radius adds around the liquid): a pool's top layer
 // of particles is at rest at d = 7/8. Cells next to air are only ever partly filled, so there
-// only over-density (d above the rest value) is corrected; inside, both signs are.
+// only over-density (d above the rest value) is corrected; inside, both signs are. The error
+// is first averaged over the cell's 3 x 3 block and its first noise_tolerance (0.05) dropped:
+// only the drift is corrected, not the particles' sampling noise (which, corrected every frame,
+// stirred a resting pool without end).
 // One Poisson solve over the fluid cells, with the pressure operator; run once per frame.
 
 #include "core/particles.h"
@@ -27,6 +30,9 @@ namespace tide {
 
 struct DensityCorrectionParams {
   double strength = 1.0;        // fraction of the density error removed per call; 0 = off
+  // Block-averaged density error left alone as sampling noise (1.7 times the 0.029 standard
+  // deviation of a jittered sample at rest, 4 particles per cell); see the .cpp.
+  double noise_tolerance = 0.05;
   double rest_per_cell = 4.0;   // particles per cell at rest density (the seeding density)
   double min_surface_fraction = 0.01;
   LiquidSurfaceParams surface;

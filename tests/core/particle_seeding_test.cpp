@@ -103,28 +103,87 @@ TEST(SeedParticles, JitterIsDeterministicForASeedAndDiffersForAnother) {
   ASSERT_GT(a.size(), 0u);
   EXPECT_EQ(a.position, b.position);
   ASSERT_GT(c.size(), 0u);
-  const std::size_t n = std::min(a.size(), c.size());
-  int same = 0;
-  for (std::size_t k = 0; k < n; ++k) same += a.position[k] == c.position[k] ? 1 : 0;
+  // Points with open air within a cell along both axes keep their stratum's centre whatever the
+  // seed (NoJitterTowardsOpenAirWithinACell); every other point differs between the seeds.
+  std::set<std::pair<double, double>> in_a;
+  for (const Vec2& x : a.position) in_a.insert({x.x(), x.y()});
+  int same = 0, compared = 0;
+  for (const Vec2& x : c.position) {
+    if (!(regions[0].shape.signed_distance(x) < -0.03)) continue;  // 1.5 cells inside
+    ++compared;
+    same += in_a.count({x.x(), x.y()}) ? 1 : 0;
+  }
+  EXPECT_GT(compared, 500);
   EXPECT_EQ(same, 0);
 }
 
+// Deeper than a cell inside the region the jitter is uniform over the whole stratum.
 TEST(SeedParticles, JitteredPointsAreNotOnTheLattice) {
+  const double h = 0.0625;
   const std::vector<FluidRegion> regions = {{Shape::box({0.0, 0.0}, {1.0, 1.0})}};
-  const Particles jittered = seed(kUnitDomain, 0.125, regions, {}, {.per_cell = 4});
+  const Particles jittered = seed(kUnitDomain, h, regions, {}, {.per_cell = 4});
   const Particles lattice =
-      seed(kUnitDomain, 0.125, regions, {}, {.per_cell = 4, .pattern = SeedingPattern::kLattice});
+      seed(kUnitDomain, h, regions, {}, {.per_cell = 4, .pattern = SeedingPattern::kLattice});
   ASSERT_EQ(jittered.size(), lattice.size());
   double mean_offset = 0.0;
+  int interior = 0;
   for (std::size_t k = 0; k < lattice.size(); ++k) {
     const Vec2 d = jittered.position[k] - lattice.position[k];
     // Same stratum (side h / 2), so at most a quarter cell from its centre on each axis.
-    EXPECT_LE(d.cwiseAbs().maxCoeff(), 0.125 / 4.0);
+    EXPECT_LE(d.cwiseAbs().maxCoeff(), h / 4.0);
+    if (regions[0].shape.signed_distance(lattice.position[k]) > -h) continue;
     mean_offset += d.norm();
+    ++interior;
   }
-  mean_offset /= static_cast<double>(lattice.size());
-  // Uniform in a square of side a: mean distance from its centre is about 0.3826 a.
-  EXPECT_NEAR(mean_offset, 0.3826 * 0.0625, 0.1 * 0.0625);
+  ASSERT_GT(interior, 500);
+  mean_offset /= interior;
+  // Uniform in a square of side a = h / 2: mean distance from its centre is about 0.3826 a.
+  EXPECT_NEAR(mean_offset, 0.3826 * h / 2.0, 0.05 * h / 2.0);
+}
+
+// Along an axis on which open air (inside the domain, outside the region) is within a cell of a
+// stratum's centre the point keeps the centre's coordinate; along the other axis it still moves.
+// The seeded surface then lies where the shape puts it. Where open air is within a cell along
+// both axes (a corner, a diagonal stretch of the circle) both coordinates are kept. A domain
+// wall is not air: next to the walls the jitter towards them stays.
+TEST(SeedParticles, NoJitterTowardsOpenAirWithinACell) {
+  const double h = 0.02;
+  const Shape circle = Shape::circle({0.5, 0.45}, 0.3);
+  const Shape pool = Shape::box({-1.0, -1.0}, {0.6, 0.3});  // touches the left and bottom walls
+  for (const Shape* shape : {&circle, &pool}) {
+    const Particles jittered = seed(kUnitDomain, h, {{*shape}}, {}, {.per_cell = 4, .seed = 11});
+    auto open_air = [&](const Vec2& x) {
+      return x.x() > 0.0 && x.x() < 1.0 && x.y() > 0.0 && x.y() < 1.0 && !shape->contains(x);
+    };
+    int kept[2] = {0, 0}, moved[2] = {0, 0}, both = 0, towards_wall = 0;
+    for (const Vec2& x : jittered.position) {
+      // The stratum (side h / 2, strata anchored at the domain's origin) holding x.
+      const Vec2 c((std::floor(x.x() / (h / 2)) + 0.5) * h / 2,
+                   (std::floor(x.y() / (h / 2)) + 0.5) * h / 2);
+      const Vec2 d = x - c;
+      bool near_air[2];
+      for (int axis = 0; axis < 2; ++axis) {
+        Vec2 step = Vec2::Zero();
+        step[axis] = h;
+        near_air[axis] = open_air(c + step) || open_air(c - step);
+        if (near_air[axis]) {
+          EXPECT_NEAR(d[axis], 0.0, 1e-12);
+          ++kept[axis];
+        } else if (std::abs(d[axis]) > 1e-12) {
+          ++moved[axis];
+        }
+      }
+      both += near_air[0] && near_air[1] ? 1 : 0;
+      towards_wall += (c.x() < h && std::abs(d.x()) > 1e-12) ? 1 : 0;
+    }
+    const int n = static_cast<int>(jittered.size());
+    EXPECT_GT(kept[0], 20);
+    EXPECT_GT(kept[1], 20);
+    EXPECT_GT(moved[0], n / 2);
+    EXPECT_GT(moved[1], n / 2);
+    EXPECT_GT(both, 0);
+    if (shape == &pool) EXPECT_GT(towards_wall, 10);  // the left wall is not air
+  }
 }
 
 TEST(SeedParticles, ParticlesAreInsideRegionAndDomainAndOutsideColliders) {

@@ -49,12 +49,10 @@ double pool_bound() {
   return 0.05 * std::sqrt(config.step.gravity.norm() * dx);  // 0.0157 m/s
 }
 
-// Measured: 0.0044 m/s in the first 2 s, 0.0033 in the last 2 (PIC 0.0025 / 0.0009, FLIP
-// 0.0073 / 0.0072, README "Accuracy") while gravity acted only on faces with particle weight.
-// Named Slow because it fails since gravity acts on every liquid face (0.0237 m/s in the first
-// 2 s): the averaged level set of the jittered particles is rough at the sub-cell scale (README,
-// "Found, not fixed: the jittered pools exceed 0.05 sqrt(g dx)").
-TEST(ApicScenes, SlowJitteredPoolStaysBelowFivePercentOfTheGravityWaveSpeedAndDoesNotGrow) {
+// Measured: 0.0044 m/s in the first 2 s, 0.0016 in the last 2 (PIC 0.0039 / 0.0013, FLIP
+// 0.0061 / 0.0019). It failed at 0.024 m/s while the seeding jittered across the pool's surface
+// (tests/scenes/hydrostatic_test.cpp).
+TEST(ApicScenes, JitteredPoolStaysBelowFivePercentOfTheGravityWaveSpeedAndDoesNotGrow) {
   const PoolSpeeds apic = run_pool("apic");
   RecordProperty("apic_max_speed", std::to_string(apic.max()));
   EXPECT_LT(apic.first_half, pool_bound());
@@ -62,18 +60,17 @@ TEST(ApicScenes, SlowJitteredPoolStaysBelowFivePercentOfTheGravityWaveSpeedAndDo
   EXPECT_LE(apic.second_half, apic.first_half);
 }
 
-// Where the pool's motion comes from: while gravity acted only on faces with particle weight,
-// the jittered pool without the density correction was at rest to round-off with either scheme
-// (measured over 1 s: below 7e-9 m/s), and every m/s of the figures above was the response to
-// the correction moving surface particles. Since gravity acts on every liquid face (issue 6:
-// thin features fell slowly) the ghost-fluid surface follows the averaged level set, whose
-// sub-cell roughness over jittered particles drives flow by itself (measured: APIC 0.0239 m/s
-// in the first 0.5 s). Named Slow because it fails since then; README, "Found, not fixed".
-TEST(ApicScenes, SlowJitteredPoolWithoutTheDensityCorrectionStaysAtRestWithPicAndApic) {
+// Where the pool's motion comes from. Without the density correction what moves it is the
+// seeding: the interior jitter and the 1% of a cell the surface is rough by; that start-up motion
+// decays with either scheme, to less than a third of its first-half peak in the second half
+// (measured: PIC 0.0019 then 0.0003 m/s, APIC 0.0027 then 0.0003). With the correction the
+// peaks are 0.0039 (PIC) and 0.0044 (APIC): the correction, which leaves the sampling noise
+// alone but not all of it, adds a little.
+TEST(ApicScenes, JitteredPoolWithoutTheDensityCorrectionSettlesWithPicAndApic) {
   for (const std::string scheme : {"pic", "apic"}) {
-    const PoolSpeeds s =
-        run_pool(scheme, {"solver.density_correction.strength=0", "time.frames=60"});
-    EXPECT_LT(s.max(), 1e-6) << scheme;
+    const PoolSpeeds s = run_pool(scheme, {"solver.density_correction.strength=0"});
+    EXPECT_LT(s.second_half, s.first_half / 3.0) << scheme;
+    EXPECT_LT(s.first_half, pool_bound() / 3.0) << scheme;
   }
 }
 

@@ -44,13 +44,12 @@ TEST(HydrostaticPool, LatticeSeededPoolStaysAtRestBelow1e4MetresPerSecond) {
   EXPECT_LT(h.second_half_max, 1e-4);
 }
 
-// Named Slow because it fails since gravity acts on every liquid face: 0.0376 m/s in the first
-// 2 s (0.0379 with the density correction off), 0.0099 in the last quarter. The averaged level
-// set of the jittered particles varies by 8.6% of a cell between columns, and each substep turns
-// that into about g dt 0.086 = 0.014 m/s of flow; with gravity only on faces holding particle
-// weight the discrete surface was pinned to cell centres, which hid it (README, "Found, not
-// fixed: the jittered pools exceed 0.05 sqrt(g dx)").
-TEST(HydrostaticPool, SlowJitteredPoolStaysBelowFivePercentOfTheGravityWaveSpeedAndDoesNotGrow) {
+// Measured: 0.0061 m/s in the first 2 s, 0.0019 in the last 2 (0.0069 / 0.0023 and 0.0057 /
+// 0.0018 with seeds 2 and 3). It failed at 0.028 m/s while the seeding jittered across the
+// pool's surface (the reconstructed surface was rough by 8.7% of a cell, and gravity on every
+// liquid face drove a grid-scale wave from it) and kept growing while the density correction
+// corrected the particles' sampling noise (README, "Hard cases": the resting pools).
+TEST(HydrostaticPool, JitteredPoolStaysBelowFivePercentOfTheGravityWaveSpeedAndDoesNotGrow) {
   const SceneConfig config = testing::bundled_scene("hydrostatic");
   ASSERT_EQ(config.particles.pattern, SeedingPattern::kJittered);  // the default seeding
   const double dx = config.grid.domain.size().x() / config.grid.resolution[0];

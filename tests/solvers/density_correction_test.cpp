@@ -68,10 +68,55 @@ TEST(DensityCorrection, LatticePoolAtRestDensityDoesNotMove) {
   EXPECT_LT(moved, 1e-9 * grid.min_cell_size());
 }
 
+// A pool whose depth is not a whole number of cells has a half-full top row of cells. That row
+// is a surface row, under-dense by its emptiness, not by any drift: nothing may move (the row's
+// error must not leak into the block averages of the full layer below it).
+TEST(DensityCorrection, HalfFullTopRowOfALatticePoolDoesNotMove) {
+  const MacGrid grid(kUnit, 32, 32);
+  SimState s;
+  const double h = grid.min_cell_size();
+  seed_particles(grid.domain(), grid.spacing(), {{Shape::box(Vec2(-1.0, -1.0), Vec2(2.0, 0.5 + h / 3))}},
+                 {}, {.per_cell = 4, .pattern = SeedingPattern::kLattice}, s.particles);
+  const std::vector<Vec2> before = s.particles.position;
+  correct(grid, s);
+  double moved = 0.0;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    moved = std::max(moved, (s.particles.position[i] - before[i]).norm());
+  EXPECT_LT(moved, 1e-9 * h);
+}
+
+// A jittered pool is at rest too; its density differs from cell to cell only by the sampling
+// (0.12 std in single cells, 0.029 over a block), which the correction must leave alone: no
+// particle moves 5% of a cell (0.023 measured), and it is the tolerance that keeps them still
+// (0.072 without it).
+TEST(DensityCorrection, JitteredPoolAtRestIsNotStirred) {
+  const MacGrid grid(kUnit, 64, 64);
+  auto largest_move = [&](double noise_tolerance) {
+    SimState s;
+    seed_particles(grid.domain(), grid.spacing(),
+                   {{Shape::box(Vec2(-1.0, -1.0), Vec2(2.0, 0.5))}}, {},
+                   {.per_cell = 4, .pattern = SeedingPattern::kJittered, .seed = 3}, s.particles);
+    const SolidGeometry solids = build_solid_geometry(grid, {});
+    auto solver = make_linear_solver(
+        LinearSolverConfig{.name = "mic0", .tolerance = 1e-2, .max_iterations = 1000});
+    DensityCorrectionParams params;
+    params.noise_tolerance = noise_tolerance;
+    return correct_particle_density(grid, solids, params, *solver, s).max_displacement /
+           grid.min_cell_size();
+  };
+  const double with_tolerance = largest_move(DensityCorrectionParams{}.noise_tolerance);
+  const double without = largest_move(0.0);
+  std::printf("largest move %.4f cells (%.4f with no tolerance)\n", with_tolerance, without);
+  EXPECT_LT(with_tolerance, 0.05);
+  EXPECT_GT(without, 2.0 * with_tolerance);
+}
+
 // The particles of a 4 x 4-cell block in the middle of the pool are pulled 30% of the way
-// towards its centre: the block is over-dense, its rim under-dense. One correction (strength 1)
-// must remove at least half of the mean density error over the interior, and move no particle
-// more than the half cell it allows.
+// towards its centre: the block is over-dense, its rim under-dense. The correction works on the
+// block-averaged error and leaves its first 5% alone (the header), so one call (strength 1)
+// removes a third of the mean density error over the interior, three calls (three frames) at
+// least half, and no call moves a particle more than the half cell it allows. (Before the block
+// average one call removed half; it also stirred every jittered pool, as the test below shows.)
 TEST(DensityCorrection, OverDenseClumpIsSpreadBackTowardsTheRestDensity) {
   const MacGrid grid(kUnit, 32, 32);
   SimState s = lattice_pool(grid);
@@ -82,13 +127,19 @@ TEST(DensityCorrection, OverDenseClumpIsSpreadBackTowardsTheRestDensity) {
       x = centre + 0.7 * (x - centre);
   const double error_before = mean_density_error(grid, s.particles, 4, 27, 2, 12);
   ASSERT_GT(error_before, 0.02);
-  const DensityCorrectionStats stats = correct(grid, s);
-  const double error_after = mean_density_error(grid, s.particles, 4, 27, 2, 12);
-  std::printf("mean |d - 1|: %.4f before, %.4f after; largest move %.3f cells\n", error_before,
-              error_after, stats.max_displacement / h);
-  EXPECT_LT(error_after, 0.5 * error_before);
-  EXPECT_LE(stats.max_displacement, 0.5 * h + 1e-12);
-  EXPECT_GT(stats.max_displacement, 0.0);
+  double largest_move = 0.0;
+  std::vector<double> error_after;
+  for (int call = 0; call < 3; ++call) {
+    largest_move = std::max(largest_move, correct(grid, s).max_displacement);
+    error_after.push_back(mean_density_error(grid, s.particles, 4, 27, 2, 12));
+  }
+  std::printf("mean |d - 1|: %.4f before, %.4f / %.4f / %.4f after 1 / 2 / 3 calls; largest move "
+              "%.3f cells\n",
+              error_before, error_after[0], error_after[1], error_after[2], largest_move / h);
+  EXPECT_LT(error_after[0], (2.0 / 3.0) * error_before);
+  EXPECT_LT(error_after[2], 0.5 * error_before);
+  EXPECT_LE(largest_move, 0.5 * h + 1e-12);
+  EXPECT_GT(largest_move, 0.0);
 }
 
 }  // namespace

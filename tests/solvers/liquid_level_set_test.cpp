@@ -232,11 +232,12 @@ TEST(LiquidLevelSetHashed, AgreesWithTheMacFieldNearTheFluid) {
 }
 
 TEST(LiquidLevelSet, ExtendsTheLiquidIntoOpenColliderCells) {
-  // A circle collider in the pool. Cells whose centre is inside the collider, that have an open
+  // A circle collider standing out of the pool (top 0.27 m, collider to 0.33 m), where liquid
+  // meets it at the surface. Cells whose centre is inside the collider, that have an open
   // face to a liquid cell and are not liquid themselves get phi = -h/2; every other cell keeps
   // the value of the solid-free computation (same particles, same bins) bitwise.
   const MacGrid grid(kUnit, 32, 32);
-  const std::vector<Shape> colliders = {Shape::circle(Vec2(0.63, 0.2), 0.11)};
+  const std::vector<Shape> colliders = {Shape::circle(Vec2(0.63, 0.22), 0.11)};
   const SolidGeometry solids = build_solid_geometry(grid, colliders);
   ASSERT_FALSE(solids.cut_solid_cells.empty());
   const Particles p = test_particles(grid, colliders);
@@ -299,6 +300,44 @@ TEST(LiquidLevelSetHashed, NearestIsTheSameFieldAsTheMacPathWithinTwoAndAHalfCel
         << "hashed level set misses diagonal cells; cell (" << c % 8 << ", " << c / 8
         << "), d = " << d / h << " h";
   }
+}
+
+// A flat pool seeded with the default (jittered) pattern must reconstruct flat: the surface
+// height (the zero crossing between cell centres, as the ghost fluid places it) varies between
+// columns by less than 2% of a cell (std; 1.0% measured at 200 x 200, against 8.7% when the
+// jitter also ran across the boundary) and by at most 5% anywhere.
+TEST(LiquidLevelSet, JitteredFlatPoolReconstructsAFlatSurface) {
+  const MacGrid grid(Box2{Vec2(0.0, 0.0), Vec2(2.0, 2.0)}, 200, 200);
+  const double h = grid.min_cell_size();
+  Particles p;
+  seed_particles(grid.domain(), grid.spacing(), {{Shape::box(Vec2(0.0, 0.0), Vec2(2.0, 0.5))}},
+                 {}, {.per_cell = 4, .pattern = SeedingPattern::kJittered, .seed = 1}, p);
+  ParticleBins bins;
+  bin_particles(grid, p, bins);
+  const SolidGeometry solids = build_solid_geometry(grid, {});
+  CellField phi;
+  liquid_level_set(grid, p, bins, solids, kAveraged, phi);
+  std::vector<double> height;
+  for (Index i = 10; i < 190; ++i)  // away from the side walls
+    for (Index j = 40; j < 60; ++j) {
+      const double below = phi[grid.cell(i, j)], above = phi[grid.cell(i, j + 1)];
+      if (below < 0.0 && above >= 0.0) {
+        height.push_back(grid.cell_center(grid.cell(i, j)).y() + h * below / (below - above));
+        break;
+      }
+    }
+  ASSERT_EQ(height.size(), 180u);
+  double mean = 0.0;
+  for (double y : height) mean += y / height.size();
+  double var = 0.0, worst = 0.0;
+  for (double y : height) {
+    var += (y - mean) * (y - mean) / height.size();
+    worst = std::max(worst, std::abs(y - mean));
+  }
+  std::printf("surface height: mean %.4f m, std %.4f h, largest deviation %.4f h\n", mean,
+              std::sqrt(var) / h, worst / h);
+  EXPECT_LT(std::sqrt(var), 0.02 * h);
+  EXPECT_LT(worst, 0.05 * h);
 }
 
 }  // namespace

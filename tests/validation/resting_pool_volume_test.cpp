@@ -26,11 +26,10 @@ TEST(RestingPool, LatticeSeededPoolStaysBelow1e4MetresPerSecond) {
   EXPECT_LT(run.measure("max_speed"), 1e-4);
 }
 
-// Named Slow because it fails since gravity acts on every liquid face: 0.088 sqrt(g dx), the
-// last quarter 0.0070 m/s against 0.0065 in the third (issue 6 session). The averaged level set
-// of jittered particles is rough at the sub-cell scale; see tests/scenes/hydrostatic_test.cpp and
-// README, "Found, not fixed: the jittered pools exceed 0.05 sqrt(g dx)".
-TEST(RestingPool, SlowJitteredPoolStaysBelowFivePercentOfTheCellWaveSpeedAndDoesNotGrow) {
+// Measured over the 8 s: 0.0052 m/s, 0.017 sqrt(g dx); largest speed 0.0014 m/s in the third
+// quarter, 0.0012 in the last (0.088 sqrt(g dx) over 2 s while the seeding jittered across the
+// surface and the density correction corrected sampling noise; tests/scenes/hydrostatic_test.cpp).
+TEST(RestingPool, JitteredPoolStaysBelowFivePercentOfTheCellWaveSpeedAndDoesNotGrow) {
   const CaseRun run = run_resting_pool(testing::source_dir(), pool_settings("jittered"));
   RecordProperty("max_speed", std::to_string(run.measure("max_speed")));
   EXPECT_LT(run.measure("speed_over_wave_speed"), 0.05);
