@@ -66,7 +66,6 @@ int strata_per_axis(int per_cell) {
   return static_cast<int>(s);
 }
 
-
 struct CellRange {
   long long i0, i1, j0, j1;  // inclusive; empty when i0 > i1 or j0 > j1
 };

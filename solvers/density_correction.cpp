@@ -87,17 +87,17 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
     error[row] = density[c] - rest_density(c);
     interior[row] = surface ? 0 : 1;
   }, 4096);
-  // What is corrected is the error FLIP accumulates, not the sampling noise of the particles.
-  // A jittered sample at rest reads d - rest with a standard deviation of 0.12 in single cells
-  // but 0.029 averaged over the 3 x 3 block with 1-2-1 weights (4 particles per cell; 1.7
-  // standard deviations are left alone below), and a correction of the raw
-  // error moved particles by that noise every frame, and so the free surface: a resting pool
-  // gained kinetic energy without bound (6.5-fold in 8 s), and at a third of the strength it grew
-  // to 0.07 m/s. So the error is averaged over the block with 1-2-1 weights, and the first
-  // noise_tolerance of it is not corrected. The average takes the cell and the interior fluid
-  // cells of its block: a surface cell's error says how full it is, not how dense (a pool
-  // whose depth is not a whole number of cells has a half-empty top row), and averaged into
-  // the layer below it, it kept a resting pool stirred. Other grids use the cell's own error.
+  // What is corrected is the error FLIP accumulates, not the particles' sampling noise. A
+  // jittered sample at rest reads d - rest with a standard deviation of 0.12 in single cells
+  // (4 particles per cell). Correcting that raw error moved the particles by the noise every
+  // frame, and the free surface with them: a resting pool gained kinetic energy without bound
+  // (6.5-fold in 8 s; at a third of the strength it reached 0.07 m/s). So the error is averaged
+  // over the 3 x 3 block with 1-2-1 weights (a sample at rest: 0.029 std), and its first
+  // noise_tolerance (1.7 of those deviations) is left alone. The average takes the cell and the
+  // interior fluid cells of its block: a surface cell's error says how full it is, not how
+  // dense (a pool whose depth is not a whole number of cells has a half-empty top row), and
+  // averaged into the layer below it, it kept a resting pool stirred. Other grids use the
+  // cell's own error.
   auto block_error = [&](Index row) {
     if (mac == nullptr) return error[row];
     constexpr double kBlock[3] = {0.25, 0.5, 0.25};
