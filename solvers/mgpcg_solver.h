@@ -38,6 +38,13 @@
 // positive definite operator and CG stays valid ([MST10] Sec. 5). Coarsest level (both sides <=
 // coarsest_size): a sparse Cholesky solve.
 //
+// Work in proportion to the liquid: the levels' arrays span the whole lattice, but every loop
+// runs only over each lattice row's span from its first unknown to its last (and a few sites
+// beyond, whose labels and coefficients those read); a coarse site's label and coefficients come
+// straight from the finest cells it covers (the two rules above, applied once to the block),
+// through summed-area tables of one pass over the finest lattice. A dam break's system at
+// 1024^2 (73k unknowns on a million cells) sets up and solves 2.9x faster than on the whole
+// lattice, with the same V-cycle bit for bit.
 // Deterministic at any thread count: every parallel loop writes disjoint values (red-black
 // colours, rows of the lattice), boundary smoothing runs in one fixed order, and the CG dot
 // products are parallel_sum's fixed-order reductions.

@@ -103,6 +103,47 @@ TEST(MgpcgSolver, TheVCycleIsASymmetricPositiveDefiniteOperator) {
   }
 }
 
+TEST(MgpcgSolver, AReusedSolverGivesTheVCycleOfAFreshOne) {
+  // A solve touches only the lattice rows' spans around its unknowns and leaves the arrays zero
+  // elsewhere for the next one (solvers/mgpcg_solver.cpp). One solver taken through a pool, a
+  // full box, a small drop far from every wall and a column with a droplet (pressure and
+  // viscosity systems, a fractional collider) must give, bit for bit, the V-cycle of a solver
+  // that never saw another system.
+  const MacGrid grid(Box2{Vec2(0.0, 0.0), Vec2(1.0, 0.8)}, 70, 56);
+  const SolidGeometry solids = build_solid_geometry(grid, {Shape::circle(Vec2(0.7, 0.2), 0.1)});
+  const std::vector<Shape> liquids{
+      Shape::union_of({Shape::box(Vec2(-1.0, -1.0), Vec2(2.0, 0.31)),
+                       Shape::circle(Vec2(0.35, 0.6), 0.12)}),
+      Shape::box(Vec2(-1.0, -1.0), Vec2(2.0, 2.0)), Shape::circle(Vec2(0.8, 0.6), 0.05),
+      Shape::union_of({Shape::box(Vec2(-1.0, -1.0), Vec2(0.3, 0.5)),
+                       Shape::circle(Vec2(0.6, 0.3), 0.03)})};
+  MgpcgSolver reused(LinearSolverConfig{.name = "mgpcg"}, MgpcgParams{.coarsest_size = 4});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> v(-1.0, 1.0);
+  for (int pass = 0; pass < 2; ++pass)
+    for (const Shape& liquid : liquids) {
+      CellField phi(grid.num_cells());
+      for (CellId c = 0; c < grid.num_cells(); ++c)
+        phi[c] = liquid.signed_distance(grid.cell_center(c));
+      const PressureSystem pressure = assemble_fluid_laplacian(grid, solids, phi, 0.01);
+      FaceField u = FaceField::Zero(grid.num_faces());
+      const ViscositySystem viscosity = assemble_viscosity_system(
+          grid, solids, phi, u, 0.02, ViscosityParams{.viscosity = 50.0, .no_slip_walls = true});
+      for (const auto& [matrix, layout] :
+           {std::pair{&pressure.matrix, pressure_layout(grid, solids, pressure)},
+            std::pair{&viscosity.matrix, viscosity_layout(grid, solids, viscosity)}}) {
+        Eigen::VectorXd r(matrix->rows()), z_reused, z_fresh;
+        for (Index k = 0; k < r.size(); ++k) r[k] = v(rng);
+        reused.precondition(*matrix, layout, r, z_reused);
+        MgpcgSolver fresh(LinearSolverConfig{.name = "mgpcg"}, MgpcgParams{.coarsest_size = 4});
+        fresh.precondition(*matrix, layout, r, z_fresh);
+        ASSERT_EQ(z_reused.size(), z_fresh.size());
+        EXPECT_EQ((z_reused - z_fresh).cwiseAbs().maxCoeff(), 0.0) << matrix->rows() << " rows";
+        EXPECT_GT(z_fresh.norm(), 0.0);
+      }
+    }
+}
+
 TEST(MgpcgSolver, ASystemWithoutALatticeIsAnInputErrorNamingTheAlternatives) {
   const MacGrid grid(Box2{Vec2(0.0, 0.0), Vec2(1.0, 1.0)}, 8, 8);
   const SolidGeometry solids = build_solid_geometry(grid, {});
