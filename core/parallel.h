@@ -44,6 +44,14 @@ void parallel_for(std::size_t n, Fn&& fn, std::size_t grain = 1024) {
                     });
 }
 
+// Runs first() and second(), two pieces of work that share no output, side by side: each on
+// its own thread, every parallel loop inside it running inline on that thread. For stages too
+// short to split well but independent of each other.
+template <class First, class Second>
+void parallel_invoke(First&& first, Second&& second) {
+  parallel_for(2, [&](std::size_t k) { k == 0 ? first() : second(); }, 1);
+}
+
 // Deterministic reduction over fixed blocks of `block` indices: block_value(begin, end) gives
 // each block's partial result and the partials are combined in block order, independent of
 // which thread computed them. Below `parallel_from` indices one thread does all the blocks

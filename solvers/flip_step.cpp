@@ -65,18 +65,23 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
   }
 
   // particles (and their C_p under APIC) -> bins, face_velocity, face_weight,
-  // face_velocity_saved, liquid_phi
+  // face_velocity_saved, liquid_phi. After the bins, the faces' velocities and the level set
+  // read only the particles and the bins, so the two run side by side.
   bin_particles(grid, s.particles, s.bins);
-  particles_to_faces(grid, s.particles, s.bins, s.face_velocity, s.face_weight);
-  // Faces no particle reached get the velocity of their neighbours (Batty's flip2d does the
-  // same): the level set marks cells liquid up to r beyond the particles, and a 0 left on their
-  // faces would read as a velocity jump to the projection and brake a moving blob.
-  s.face_valid.resize(grid.num_faces());
-  parallel_for(static_cast<std::size_t>(grid.num_faces()),
-               [&](std::size_t f) { s.face_valid[f] = s.face_weight[f] > 0.0; }, 32768);
-  extrapolate_velocity(grid, extrapolation_layers, s.face_valid, s.face_velocity);
-  if (flip_ratio > 0.0) s.face_velocity_saved = s.face_velocity;
-  liquid_level_set(grid, s.particles, s.bins, solids, p.surface, s.liquid_phi);
+  parallel_invoke(
+      [&] {
+        particles_to_faces(grid, s.particles, s.bins, s.face_velocity, s.face_weight);
+        // Faces no particle reached get the velocity of their neighbours (Batty's flip2d does
+        // the same): the level set marks cells liquid up to r beyond the particles, and a 0
+        // left on their faces would read as a velocity jump to the projection and brake a
+        // moving blob.
+        s.face_valid.resize(grid.num_faces());
+        parallel_for(static_cast<std::size_t>(grid.num_faces()),
+                     [&](std::size_t f) { s.face_valid[f] = s.face_weight[f] > 0.0; }, 32768);
+        extrapolate_velocity(grid, extrapolation_layers, s.face_valid, s.face_velocity);
+        if (flip_ratio > 0.0) s.face_velocity_saved = s.face_velocity;
+      },
+      [&] { liquid_level_set(grid, s.particles, s.bins, solids, p.surface, s.liquid_phi); });
   lap(Stage::kTransferToGrid);
   check_faces(Stage::kTransferToGrid, "face_velocity", s.face_velocity);
   check_cells(Stage::kTransferToGrid, "liquid_phi", s.liquid_phi);

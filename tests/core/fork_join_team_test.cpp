@@ -126,5 +126,38 @@ TEST(ForkJoinTeam, LoopsStartedInsideAChunkRunInlineAndCorrectly) {
   EXPECT_FALSE(ForkJoinTeam::inside_chunk());
 }
 
+TEST(ForkJoinTeam, ParallelInvokeRunsEachSideOnceWithItsLoopsInline) {
+  // Two sides of unequal work, each with loops of its own: each side runs once, its loops give
+  // the serial results, inside a team (each side a chunk: its loops inline) and without one.
+  std::vector<double> expect_a(3000), expect_b(700);
+  for (std::size_t i = 0; i < expect_a.size(); ++i) expect_a[i] = term(i);
+  for (std::size_t i = 0; i < expect_b.size(); ++i) expect_b[i] = 2.0 * term(i);
+  for (int threads : {1, 2}) {
+    const ThreadLimit limit(threads);
+    const TeamRegion region;
+    for (int repeat = 0; repeat < 200; ++repeat) {
+      std::vector<double> a(expect_a.size(), 0.0), b(expect_b.size(), 0.0);
+      std::atomic<int> ran_a{0}, ran_b{0};
+      double sum_a = 0.0;
+      parallel_invoke(
+          [&] {
+            ran_a.fetch_add(1);
+            parallel_for(a.size(), [&](std::size_t i) { a[i] = term(i); }, 64);
+            sum_a = parallel_sum(a.size(), [&](std::size_t i) { return a[i]; }, 256, 1);
+          },
+          [&] {
+            ran_b.fetch_add(1);
+            if (threads == 2) { EXPECT_TRUE(ForkJoinTeam::inside_chunk()); }
+            parallel_for(b.size(), [&](std::size_t i) { b[i] = 2.0 * term(i); }, 64);
+          });
+      ASSERT_EQ(ran_a.load(), 1);
+      ASSERT_EQ(ran_b.load(), 1);
+      ASSERT_EQ(a, expect_a);
+      ASSERT_EQ(b, expect_b);
+      ASSERT_EQ(sum_a, parallel_sum(expect_a.size(), [&](std::size_t i) { return expect_a[i]; }, 256, 1));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tide
