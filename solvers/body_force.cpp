@@ -18,7 +18,7 @@ void add_body_force(const Grid& grid, const Vec2& gravity, double dt, const Cell
       const Index nx = g.nx(), ny = g.ny();
       parallel_for(static_cast<std::size_t>(ny + 1), [&](std::size_t row) {
         const Index j = static_cast<Index>(row);
-        if (j < ny)
+        if (j < ny && du[0] != 0.0)  // (gravity along y alone: no x-face changes)
           for (Index i = 0; i <= nx; ++i)
             if ((i > 0 && liquid(g.cell(i - 1, j))) || (i < nx && liquid(g.cell(i, j))))
               u[g.x_face(i, j)] += du[0];

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/parallel.h"
+#include "grids/grid_dispatch.h"
 
 namespace tide {
 
@@ -21,13 +22,15 @@ double max_particle_velocity_component(const Particles& particles) {
 
 double max_fluid_cell_velocity_component(const Grid& grid, const CellField& liquid_phi,
                                          const FaceField& u) {
-  return parallel_max(static_cast<std::size_t>(grid.num_cells()), 0.0, [&](std::size_t ci) {
-    const CellId c = static_cast<CellId>(ci);
-    if (liquid_phi[c] >= 0.0) return 0.0;
-    Vec2 sum = Vec2::Zero();
-    for (const CellFace& cf : grid.cell_faces(c))
-      sum[axis_index(grid.face_axis(cf.face))] += 0.5 * u[cf.face];
-    return sum.cwiseAbs().maxCoeff();
+  return with_concrete_grid(grid, [&](const auto& g) {
+    return parallel_max(static_cast<std::size_t>(g.num_cells()), 0.0, [&](std::size_t ci) {
+      const CellId c = static_cast<CellId>(ci);
+      if (liquid_phi[c] >= 0.0) return 0.0;
+      Vec2 sum = Vec2::Zero();
+      for (const CellFace& cf : g.cell_faces(c))
+        sum[axis_index(g.face_axis(cf.face))] += 0.5 * u[cf.face];
+      return sum.cwiseAbs().maxCoeff();
+    });
   });
 }
 
