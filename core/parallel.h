@@ -44,12 +44,20 @@ void parallel_for(std::size_t n, Fn&& fn, std::size_t grain = 1024) {
                     });
 }
 
-// Runs first() and second(), two pieces of work that share no output, side by side: each on
-// its own thread, every parallel loop inside it running inline on that thread. For stages too
-// short to split well but independent of each other.
+// Runs first() and second(), two pieces of work that share no output. In a team of exactly two
+// threads, side by side: each on its own thread, every parallel loop inside it running inline
+// on that thread (for pieces that split poorly loop by loop but are independent of each other).
+// Otherwise one after the other, each splitting its own loops over all threads, which more
+// threads use better than two pieces can. The results are the same either way.
 template <class First, class Second>
 void parallel_invoke(First&& first, Second&& second) {
-  parallel_for(2, [&](std::size_t k) { k == 0 ? first() : second(); }, 1);
+  const ForkJoinTeam* team = ForkJoinTeam::current();
+  if (team != nullptr && team->size() == 2 && !ForkJoinTeam::inside_chunk()) {
+    parallel_for(2, [&](std::size_t k) { k == 0 ? first() : second(); }, 1);
+  } else {
+    first();
+    second();
+  }
 }
 
 // Deterministic reduction over fixed blocks of `block` indices: block_value(begin, end) gives

@@ -127,14 +127,19 @@ TEST(ForkJoinTeam, LoopsStartedInsideAChunkRunInlineAndCorrectly) {
 }
 
 TEST(ForkJoinTeam, ParallelInvokeRunsEachSideOnceWithItsLoopsInline) {
-  // Two sides of unequal work, each with loops of its own: each side runs once, its loops give
-  // the serial results, inside a team (each side a chunk: its loops inline) and without one.
+  // Two sides of unequal work, each with loops of its own: each side runs once and its loops
+  // give the serial results, side by side in a team of two (each side a chunk: its loops
+  // inline), one after the other without a team.
   std::vector<double> expect_a(3000), expect_b(700);
   for (std::size_t i = 0; i < expect_a.size(); ++i) expect_a[i] = term(i);
   for (std::size_t i = 0; i < expect_b.size(); ++i) expect_b[i] = 2.0 * term(i);
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {
     const ThreadLimit limit(threads);
     const TeamRegion region;
+    // (the team has as many threads as are allowed and the machine has)
+    const bool side_by_side =
+        ForkJoinTeam::current() != nullptr && ForkJoinTeam::current()->size() == 2;
+    if (threads == 2) { EXPECT_TRUE(side_by_side); }
     for (int repeat = 0; repeat < 200; ++repeat) {
       std::vector<double> a(expect_a.size(), 0.0), b(expect_b.size(), 0.0);
       std::atomic<int> ran_a{0}, ran_b{0};
@@ -147,7 +152,7 @@ TEST(ForkJoinTeam, ParallelInvokeRunsEachSideOnceWithItsLoopsInline) {
           },
           [&] {
             ran_b.fetch_add(1);
-            if (threads == 2) { EXPECT_TRUE(ForkJoinTeam::inside_chunk()); }
+            EXPECT_EQ(ForkJoinTeam::inside_chunk(), side_by_side);
             parallel_for(b.size(), [&](std::size_t i) { b[i] = 2.0 * term(i); }, 64);
           });
       ASSERT_EQ(ran_a.load(), 1);
