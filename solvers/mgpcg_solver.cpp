@@ -685,6 +685,9 @@ void MgpcgSolver::build(const SparseMatrix& a, const SystemLayout& layout) {
       finest.edge_y = {fine.north.data(), fine.at(0, 0), s, 1.0};
       finest.fill(fine.nx, fine.ny, [&](Index i, Index j, bool& dirichlet, bool& interior) {
         const Index k = fine.at(i, j);
+        // Set on the whole lattice, as for cells: a cell system of this lattice's size may have
+        // left air labels beyond the work spans.
+        if (!fine.active[k]) fine.label[k] = kExterior;
         interior = fine.label[k] == kInterior;
         dirichlet = fine.label[k] == kDirichlet;
       });

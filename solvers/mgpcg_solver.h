@@ -44,7 +44,10 @@
 // straight from the finest cells it covers (the two rules above, applied once to the block),
 // through summed-area tables of one pass over the finest lattice. A dam break's system at
 // 1024^2 (73k unknowns on a million cells) sets up and solves 2.9x faster than on the whole
-// lattice, with the same V-cycle bit for bit.
+// lattice. Against the whole-lattice version it replaced, the output was the same bit for bit
+// in every comparison made (thousands of random systems); a coarse face beyond the finer
+// levels' spans takes its mean over the finest faces in one sum, which can differ from the
+// level-by-level means in the last bit.
 // Deterministic at any thread count: every parallel loop writes disjoint values (red-black
 // colours, rows of the lattice), boundary smoothing runs in one fixed order, and the CG dot
 // products are parallel_sum's fixed-order reductions.

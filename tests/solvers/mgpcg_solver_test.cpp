@@ -142,6 +142,27 @@ TEST(MgpcgSolver, AReusedSolverGivesTheVCycleOfAFreshOne) {
         EXPECT_GT(z_fresh.norm(), 0.0);
       }
     }
+  // A cell system on a 71 x 56 grid, then the 70 x 56 grid's face system, whose x-face lattice
+  // has that size too: the cell system's labels (set on its whole lattice) must not remain.
+  const MacGrid wider(Box2{Vec2(0.0, 0.0), Vec2(71.0 / 70.0, 0.8)}, 71, 56);
+  const SolidGeometry wider_solids = build_solid_geometry(wider, {});
+  CellField wider_phi(wider.num_cells());
+  for (CellId c = 0; c < wider.num_cells(); ++c)
+    wider_phi[c] = liquids[0].signed_distance(wider.cell_center(c));
+  const PressureSystem wide = assemble_fluid_laplacian(wider, wider_solids, wider_phi, 0.01);
+  Eigen::VectorXd r_wide = Eigen::VectorXd::Ones(wide.matrix.rows()), z_wide;
+  reused.precondition(wide.matrix, pressure_layout(wider, wider_solids, wide), r_wide, z_wide);
+  CellField phi(grid.num_cells());
+  for (CellId c = 0; c < grid.num_cells(); ++c) phi[c] = liquids[2].signed_distance(grid.cell_center(c));
+  FaceField u = FaceField::Zero(grid.num_faces());
+  const ViscositySystem viscosity = assemble_viscosity_system(
+      grid, solids, phi, u, 0.02, ViscosityParams{.viscosity = 50.0, .no_slip_walls = true});
+  const SystemLayout layout = viscosity_layout(grid, solids, viscosity);
+  Eigen::VectorXd r = Eigen::VectorXd::Ones(viscosity.matrix.rows()), z_reused, z_fresh;
+  reused.precondition(viscosity.matrix, layout, r, z_reused);
+  MgpcgSolver fresh(LinearSolverConfig{.name = "mgpcg"}, MgpcgParams{.coarsest_size = 4});
+  fresh.precondition(viscosity.matrix, layout, r, z_fresh);
+  EXPECT_EQ((z_reused - z_fresh).cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(MgpcgSolver, ASystemWithoutALatticeIsAnInputErrorNamingTheAlternatives) {
