@@ -98,15 +98,12 @@ struct Level {
     for (auto* v : {&active, &label, &near_row}) fn(*v);
   }
   void clear_work() {
-    if (work_rows.empty()) return;
-    const std::size_t per_row = std::max<std::size_t>(1, work_sites / work_rows.size());
-    parallel_for(work_rows.size(), [&](std::size_t q) {
-      const Index j = work_rows[q];
+    for_each_row(work_rows, work_sites, kSitesPerTask, [&](Index j) {
       for_each_array([&](auto& v) {
         using T = typename std::decay_t<decltype(v)>::value_type;
         std::fill(v.begin() + at(work[j].lo, j), v.begin() + at(work[j].hi, j), T{0});
       });
-    }, std::max<std::size_t>(1, kSitesPerTask / per_row));
+    });
   }
 
   // Sets the loop spans (one per row) and from them the work spans, grown by `margin` sites
@@ -138,16 +135,23 @@ struct Level {
     rows_of(work, work_rows, work_sites);
   }
 
+  // fn(j) for every row of `rows` (holding `sites` sites in all), in parallel, in tasks of about
+  // `sites_per_task` sites.
+  template <class Fn>
+  static void for_each_row(const std::vector<Index>& rows, std::size_t sites,
+                           std::size_t sites_per_task, Fn&& fn) {
+    if (rows.empty()) return;
+    const std::size_t per_row = std::max<std::size_t>(1, sites / rows.size());
+    parallel_for(rows.size(), [&](std::size_t q) { fn(rows[q]); },
+                 std::max<std::size_t>(1, sites_per_task / per_row));
+  }
   // fn(i, j, k) for every site of the given spans, rows in parallel.
   template <class Fn>
   void for_each_site(const std::vector<Index>& rows, const std::vector<Span>& spans,
                      std::size_t sites, Fn&& fn) const {
-    if (rows.empty()) return;
-    const std::size_t per_row = std::max<std::size_t>(1, sites / rows.size());
-    parallel_for(rows.size(), [&](std::size_t q) {
-      const Index j = rows[q];
+    for_each_row(rows, sites, kSitesPerTask, [&](Index j) {
       for (Index i = spans[j].lo; i < spans[j].hi; ++i) fn(i, j, at(i, j));
-    }, std::max<std::size_t>(1, kSitesPerTask / per_row));
+    });
   }
   template <class Fn>
   void for_each_loop_site(Fn&& fn) const { for_each_site(loop_rows, loop, loop_sites, fn); }
@@ -158,23 +162,21 @@ struct Level {
   // filled at their offsets: the same list at any thread count).
   template <class Keep>
   std::vector<Index> collect_loop_sites(Keep&& keep) const {
-    std::vector<std::size_t> offset(loop_rows.size() + 1, 0);
-    const std::size_t per_row = std::max<std::size_t>(1, loop_sites / std::max<std::size_t>(1, loop_rows.size()));
-    const std::size_t grain = std::max<std::size_t>(1, kSitesPerTask / per_row);
-    parallel_for(loop_rows.size(), [&](std::size_t q) {
-      const Index j = loop_rows[q];
+    // offset[j + 1]: the kept sites of row j, then (summed over the rows in order) where row j's
+    // sites go.
+    std::vector<std::size_t> offset(ny + 1, 0);
+    for_each_row(loop_rows, loop_sites, kSitesPerTask, [&](Index j) {
       std::size_t count = 0;
       for (Index i = loop[j].lo; i < loop[j].hi; ++i) count += keep(i, j, at(i, j)) ? 1 : 0;
-      offset[q + 1] = count;
-    }, grain);
-    for (std::size_t q = 0; q < loop_rows.size(); ++q) offset[q + 1] += offset[q];
+      offset[j + 1] = count;
+    });
+    for (Index j = 0; j < ny; ++j) offset[j + 1] += offset[j];
     std::vector<Index> out(offset.back());
-    parallel_for(loop_rows.size(), [&](std::size_t q) {
-      const Index j = loop_rows[q];
-      std::size_t next = offset[q];
+    for_each_row(loop_rows, loop_sites, kSitesPerTask, [&](Index j) {
+      std::size_t next = offset[j];
       for (Index i = loop[j].lo; i < loop[j].hi; ++i)
         if (keep(i, j, at(i, j))) out[next++] = at(i, j);
-    }, grain);
+    });
     return out;
   }
 
@@ -187,16 +189,14 @@ struct Level {
   }
   // One colour of a red-black sweep: sites with (i + j) % 2 == colour (independent updates).
   void sweep_colour(int colour) {
-    if (loop_rows.empty()) return;
-    const std::size_t per_row = std::max<std::size_t>(1, loop_sites / loop_rows.size());
-    parallel_for(loop_rows.size(), [&](std::size_t q) {
-      const Index j = loop_rows[q];
+    // (half the sites per row: tasks of twice the rows)
+    for_each_row(loop_rows, loop_sites, 2 * kSitesPerTask, [&](Index j) {
       const Index lo = loop[j].lo;
       for (Index i = lo + ((colour + j + lo) & 1); i < loop[j].hi; i += 2) {
         const Index k = at(i, j);
         if (active[k]) relax(k);
       }
-    }, std::max<std::size_t>(1, 2 * kSitesPerTask / per_row));
+    });
   }
   void residual() {
     const Index s = stride;
@@ -207,12 +207,9 @@ struct Level {
     });
   }
   void zero_solution() {
-    if (loop_rows.empty()) return;
-    const std::size_t per_row = std::max<std::size_t>(1, loop_sites / loop_rows.size());
-    parallel_for(loop_rows.size(), [&](std::size_t q) {
-      const Index j = loop_rows[q];
+    for_each_row(loop_rows, loop_sites, 4 * kSitesPerTask, [&](Index j) {  // (a fill: cheap)
       std::fill(x.begin() + at(loop[j].lo, j), x.begin() + at(loop[j].hi, j), 0.0);
-    }, std::max<std::size_t>(1, 4 * kSitesPerTask / per_row));
+    });
   }
   // The operator from the coarsening inputs: interior sites are the unknowns, each face
   // coefficient couples two of them or, towards a Dirichlet site, adds to the diagonal.
