@@ -36,7 +36,9 @@ class MacGrid final : public Grid {
     return domain_.min + Vec2((c % nx_ + 0.5) * h_.x(), (c / nx_ + 0.5) * h_.y());
   }
   double cell_volume(CellId) const override { return h_.x() * h_.y(); }
-  CellFaceList cell_faces(CellId c) const override {
+  // Always inlined: the systems' assembly and the projection call it per fluid cell, and out of
+  // line it returns its eight-entry list through memory.
+  [[gnu::always_inline]] CellFaceList cell_faces(CellId c) const override {
     const Index i = c % nx_;
     const Index j = c / nx_;
     CellFaceList faces;

@@ -26,10 +26,16 @@ class CsrBuilder {
 
   using RowEntries = std::array<std::pair<Index, double>, kMaxRowEntries>;
 
-  // Sorts a row's entries by column.
+  // Sorts a row's entries by column: an insertion sort, as a row has at most kMaxRowEntries
+  // (usually five, in a grid's order that is nearly sorted already); std::sort's set-up cost
+  // was most of the pressure matrix's assembly at the seed's sizes.
   static void sort_row(RowEntries& entries, int count) {
-    std::sort(entries.begin(), entries.begin() + count,
-              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (int a = 1; a < count; ++a) {
+      const std::pair<Index, double> entry = entries[a];
+      int b = a;
+      for (; b > 0 && entries[b - 1].first > entry.first; --b) entries[b] = entries[b - 1];
+      entries[b] = entry;
+    }
   }
 
   // Appends the next row: its entries in any order (columns distinct).

@@ -71,23 +71,33 @@ void level_set_mac(const MacGrid& grid, const Particles& particles, const Partic
   const Index nx = grid.nx(), ny = grid.ny();
   // Cells within 2 rings of an occupied cell, each listed once, in increasing id. Marks are
   // set in parallel (a cell marked by two occupied cells gets the same 1 twice: atomic stores,
-  // no race), and collected in order.
+  // no race), and collected in order. The loops read the bins and the marks through local
+  // pointers: a byte store may alias anything, so through the containers every store reloaded
+  // their sizes and data (the level set took 22% longer on the water drop).
   std::vector<std::uint8_t> mark(grid.num_cells(), 0);
-  parallel_for(bins.occupied.size(), [&](std::size_t k) {
-    const CellId c = bins.occupied[k];
+  std::uint8_t* const marks = mark.data();
+  const CellId* const occupied_cells = bins.occupied.data();
+  parallel_for(bins.occupied.size(), [=](std::size_t k) {
+    const CellId c = occupied_cells[k];
     const Index i = c % nx, j = c / nx;
+    const Index i0 = std::max<Index>(0, i - 2), i1 = std::min(nx - 1, i + 2);
     for (Index jj = std::max<Index>(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
-      for (Index ii = std::max<Index>(0, i - 2); ii <= std::min(nx - 1, i + 2); ++ii)
-        std::atomic_ref<std::uint8_t>(mark[grid.cell(ii, jj)]).store(1, std::memory_order_relaxed);
+      for (Index ii = i0; ii <= i1; ++ii)
+        std::atomic_ref<std::uint8_t>(marks[ii + nx * jj]).store(1, std::memory_order_relaxed);
   }, 4096);
   const std::vector<CellId> band = parallel_collect<CellId>(
-      static_cast<std::size_t>(grid.num_cells()), [&](std::size_t c) { return mark[c] != 0; });
-  auto occupied = [&](Index i, Index j) {
+      static_cast<std::size_t>(grid.num_cells()), [=](std::size_t c) { return marks[c] != 0; });
+  const Index* const start = bins.cell_start.data();
+  const Index* const order = bins.order.data();
+  const Vec2* const position = particles.position.data();
+  auto occupied = [=](Index i, Index j) {
     // Outside the domain counts as occupied: a wall is not air.
     if (i < 0 || j < 0 || i >= nx || j >= ny) return true;
-    const CellId c = grid.cell(i, j);
-    return bins.cell_start[c + 1] > bins.cell_start[c];
+    const CellId c = i + nx * j;
+    return start[c + 1] > start[c];
   };
+  const Box2 walls = grid.domain();
+  double* const out = phi.data();
   parallel_for(band.size(), [&](std::size_t k) {
     const CellId c = band[k];
     const Index i = c % nx, j = c / nx;
@@ -97,16 +107,19 @@ void level_set_mac(const MacGrid& grid, const Particles& particles, const Partic
       for (Index di = -1; di <= 1 && deep; ++di) deep = occupied(i + di, j + dj);
     if (deep) {  // only the sign matters here: a particle of the cell is closer than r
       double best2 = h * h;
-      for (Index p : bins.particles_in(c))
-        best2 = std::min(best2, (particles.position[p] - xc).squaredNorm());
-      phi[c] = std::sqrt(best2) - std::max(r, 0.75 * h);
+      for (Index q = start[c]; q < start[c + 1]; ++q)
+        best2 = std::min(best2, (position[order[q]] - xc).squaredNorm());
+      out[c] = std::sqrt(best2) - std::max(r, 0.75 * h);
       return;
     }
     // The 5 x 5 block of cells around c holds every particle within 2.5 h of its centre.
-    phi[c] = surface_distance(xc, particles, sp, grid.domain(), h, [&](auto&& visit) {
-      for (Index jj = std::max<Index>(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
-        for (Index ii = std::max<Index>(0, i - 2); ii <= std::min(nx - 1, i + 2); ++ii)
-          for (Index p : bins.particles_in(grid.cell(ii, jj))) visit(p);
+    const Index i0 = std::max<Index>(0, i - 2), i1 = std::min(nx - 1, i + 2);
+    out[c] = surface_distance(xc, particles, sp, walls, h, [&](auto&& visit) {
+      for (Index jj = std::max<Index>(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj) {
+        // The block's row of cells is one run of the bins' order.
+        const Index row = nx * jj;
+        for (Index q = start[row + i0]; q < start[row + i1 + 1]; ++q) visit(order[q]);
+      }
     });
   });
 }
