@@ -71,19 +71,30 @@ class MacGrid final : public Grid {
     for_each_face_neighbor(f, [&](FaceId nb) { n.push_back(nb); });
     return n;
   }
-  // The same faces as face_neighbors(f), in the same order, passed to visit(nb): for loops that
-  // know they are on a MAC grid (no list built).
+  // The face lattices' sizes by value, with face_neighbors(f)'s faces in the same order passed
+  // to visit(nb): for loops that know they are on a MAC grid (no list built). A copy held in a
+  // local lets a loop that stores bytes (marks, flags) keep the sizes in registers; through the
+  // grid, every such store makes the compiler reload them (a byte may alias anything).
+  struct FaceLattice {
+    Index nx, ny;
+    template <class Visit>
+    [[gnu::always_inline]] void for_each_face_neighbor(FaceId f, Visit&& visit) const {
+      const Index x_faces = (nx + 1) * ny;
+      const bool is_x = f < x_faces;
+      const Index sx = is_x ? nx + 1 : nx;
+      const Index sy = is_x ? ny : ny + 1;
+      const Index local = is_x ? f : f - x_faces;
+      const Index i = local % sx, j = local / sx;
+      if (i > 0) visit(f - 1);
+      if (i + 1 < sx) visit(f + 1);
+      if (j > 0) visit(f - sx);
+      if (j + 1 < sy) visit(f + sx);
+    }
+  };
+  FaceLattice face_lattice() const { return {nx_, ny_}; }
   template <class Visit>
   [[gnu::always_inline]] void for_each_face_neighbor(FaceId f, Visit&& visit) const {
-    const bool is_x = f < num_x_faces();
-    const Index sx = is_x ? nx_ + 1 : nx_;
-    const Index sy = is_x ? ny_ : ny_ + 1;
-    const Index local = is_x ? f : f - num_x_faces();
-    const Index i = local % sx, j = local / sx;
-    if (i > 0) visit(f - 1);
-    if (i + 1 < sx) visit(f + 1);
-    if (j > 0) visit(f - sx);
-    if (j + 1 < sy) visit(f + sx);
+    face_lattice().for_each_face_neighbor(f, visit);
   }
   double face_cell_distance(FaceId f) const override {
     return f < num_x_faces() ? h_.x() : h_.y();

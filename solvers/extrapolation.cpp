@@ -1,5 +1,6 @@
 #include "solvers/extrapolation.h"
 
+#include <array>
 #include <atomic>
 #include <type_traits>
 
@@ -9,33 +10,86 @@
 namespace tide {
 namespace {
 
-// visit(nb) for every face of grid.face_neighbors(f), without building the list on a MAC grid.
-template <class G, class Visit>
-inline void for_each_neighbor(const G& grid, FaceId f, Visit&& visit) {
-  if constexpr (std::is_same_v<G, MacGrid>)
-    grid.for_each_face_neighbor(f, visit);
-  else
+// visit(nb) for every face of grid.face_neighbors(f): on a MAC grid through its face lattice
+// (no list built, the sizes held by value), otherwise through the list.
+template <class G>
+struct ListedNeighbors {
+  const G& grid;
+  template <class Visit>
+  void for_each_face_neighbor(FaceId f, Visit&& visit) const {
     for (FaceId nb : grid.face_neighbors(f)) visit(nb);
+  }
+};
+
+template <class G>
+auto neighbor_walker(const G& grid) {
+  if constexpr (std::is_same_v<G, MacGrid>)
+    return grid.face_lattice();
+  else
+    return ListedNeighbors<G>{grid};
+}
+
+// One row of a face lattice: q[i] = 1 where v[i] is invalid and a neighbour in the row, or the
+// face below or above it, is valid (below/above: the adjacent rows, or zeros at the lattice's
+// edge). Restrict: the rows never overlap q, which lets the compiler vectorise the loop.
+inline void mark_row(const std::uint8_t* __restrict v, const std::uint8_t* __restrict below,
+                     const std::uint8_t* __restrict above, std::uint8_t* __restrict q, Index sx) {
+  if (sx == 1) {
+    q[0] = static_cast<std::uint8_t>((v[0] ^ 1) & (below[0] | above[0]));
+    return;
+  }
+  q[0] = static_cast<std::uint8_t>((v[0] ^ 1) & (v[1] | below[0] | above[0]));
+  for (Index i = 1; i + 1 < sx; ++i)
+    q[i] = static_cast<std::uint8_t>((v[i] ^ 1) & (v[i - 1] | v[i + 1] | below[i] | above[i]));
+  q[sx - 1] =
+      static_cast<std::uint8_t>((v[sx - 1] ^ 1) & (v[sx - 2] | below[sx - 1] | above[sx - 1]));
+}
+
+// queued[f] = 1 for every invalid face f with a valid neighbour (valid holds 0 or 1). The
+// neighbour relation is symmetric, so this is what marking every valid face's invalid
+// neighbours gives. On a MAC grid it is mark_row over each face lattice's rows (on the water
+// drop's 80,400 faces: 10 us, against 83 us marking from each valid face); elsewhere the marks
+// come from the valid faces' neighbour lists.
+template <class G>
+void mark_first_front(const G& grid, const std::uint8_t* valid, std::uint8_t* queued) {
+  if constexpr (std::is_same_v<G, MacGrid>) {
+    const Index nx = grid.nx(), ny = grid.ny();
+    const std::vector<std::uint8_t> zeros(static_cast<std::size_t>(nx) + 1, 0);
+    for (const auto [base, sx, sy] : {std::array<Index, 3>{0, nx + 1, ny},
+                                      std::array<Index, 3>{(nx + 1) * ny, nx, ny + 1}}) {
+      parallel_for(static_cast<std::size_t>(sy), [&, base = base, sx = sx, sy = sy](std::size_t row) {
+        const Index j = static_cast<Index>(row);
+        const std::uint8_t* const v = valid + base + j * sx;
+        mark_row(v, j > 0 ? v - sx : zeros.data(), j + 1 < sy ? v + sx : zeros.data(),
+                 queued + base + j * sx, sx);
+      }, 16);
+    }
+  } else {
+    parallel_for(static_cast<std::size_t>(grid.num_faces()), [&](std::size_t f) {
+      if (!valid[f]) return;
+      for (FaceId nb : grid.face_neighbors(static_cast<FaceId>(f)))
+        if (!valid[nb]) std::atomic_ref<std::uint8_t>(queued[nb]).store(1, std::memory_order_relaxed);
+    }, 8192);
+  }
 }
 
 template <class G>
 std::size_t extrapolate(const G& grid, int layers, std::vector<std::uint8_t>& face_valid,
                         FaceField& u) {
   const Index faces = grid.num_faces();
-  // The first front: invalid neighbours of valid faces, marked in parallel (two valid faces
-  // marking the same neighbour store the same 1: atomic stores, no race) and collected in
-  // increasing id. A layer's values depend only on which faces were valid before it, never on
-  // the order within the front. `queued` marks faces already in a front.
-  std::vector<std::uint8_t> queued(faces, 0);
-  parallel_for(static_cast<std::size_t>(faces), [&](std::size_t f) {
-    if (!face_valid[f]) return;
-    for_each_neighbor(grid, static_cast<FaceId>(f), [&](FaceId nb) {
-      if (!face_valid[nb])
-        std::atomic_ref<std::uint8_t>(queued[nb]).store(1, std::memory_order_relaxed);
-    });
-  }, 8192);
-  std::vector<FaceId> front = parallel_collect<FaceId>(
-      static_cast<std::size_t>(faces), [&](std::size_t f) { return queued[f] != 0; });
+  const auto walker = neighbor_walker(grid);
+  // The loops store bytes (the marks), so they read and write through local pointers: through
+  // the containers every byte store would reload their data pointers.
+  std::uint8_t* const valid = face_valid.data();
+  double* const velocity = u.data();
+  // The first front: the invalid faces with a valid neighbour, in increasing id. A layer's
+  // values depend only on which faces were valid before it, never on the order within the
+  // front. `queued` marks faces already in a front.
+  std::vector<std::uint8_t> queued_marks(faces, 0);
+  std::uint8_t* const queued = queued_marks.data();
+  mark_first_front(grid, valid, queued);
+  std::vector<FaceId> front =
+      parallel_collect_marked<FaceId>(queued, static_cast<std::size_t>(faces));
   std::size_t filled = 0;
   std::vector<double> value;
   std::vector<FaceId> next;
@@ -43,26 +97,28 @@ std::size_t extrapolate(const G& grid, int layers, std::vector<std::uint8_t>& fa
     // Means over neighbours valid before this layer (computed first, written after), so the
     // result does not depend on the order within the layer.
     value.assign(front.size(), 0.0);
-    parallel_for(front.size(), [&](std::size_t k) {
+    const FaceId* const members = front.data();
+    double* const values = value.data();
+    parallel_for(front.size(), [=](std::size_t k) {
       double sum = 0.0;
       int count = 0;
-      for_each_neighbor(grid, front[k], [&](FaceId nb) {
-        if (face_valid[nb]) {
-          sum += u[nb];
+      walker.for_each_face_neighbor(members[k], [&](FaceId nb) {
+        if (valid[nb]) {
+          sum += velocity[nb];
           ++count;
         }
       });
-      value[k] = count > 0 ? sum / count : 0.0;
+      values[k] = count > 0 ? sum / count : 0.0;
     }, 256);
     for (std::size_t k = 0; k < front.size(); ++k) {
-      u[front[k]] = value[k];
-      face_valid[front[k]] = 1;
+      velocity[members[k]] = values[k];
+      valid[members[k]] = 1;
     }
     filled += front.size();
     next.clear();
-    for (FaceId f : front)
-      for_each_neighbor(grid, f, [&](FaceId nb) {
-        if (!face_valid[nb] && !queued[nb]) {
+    for (std::size_t k = 0; k < front.size(); ++k)
+      walker.for_each_face_neighbor(members[k], [&](FaceId nb) {
+        if (!valid[nb] && !queued[nb]) {
           queued[nb] = 1;
           next.push_back(nb);
         }

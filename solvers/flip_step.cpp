@@ -77,9 +77,12 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
         // the same): the level set marks cells liquid up to r beyond the particles, and a 0
         // left on their faces would read as a velocity jump to the projection and brake a
         // moving blob.
+        // (Through local pointers: a byte store through the vector reloads its data pointer.)
         s.face_valid.resize(grid.num_faces());
+        const double* const weight = s.face_weight.data();
+        std::uint8_t* const valid = s.face_valid.data();
         parallel_for(static_cast<std::size_t>(grid.num_faces()),
-                     [&](std::size_t f) { s.face_valid[f] = s.face_weight[f] > 0.0; }, 32768);
+                     [=](std::size_t f) { valid[f] = weight[f] > 0.0; }, 32768);
         extrapolate_velocity(grid, extrapolation_layers, s.face_valid, s.face_velocity);
         if (flip_ratio > 0.0) s.face_velocity_saved = s.face_velocity;
       },

@@ -85,8 +85,8 @@ void level_set_mac(const MacGrid& grid, const Particles& particles, const Partic
       for (Index ii = i0; ii <= i1; ++ii)
         std::atomic_ref<std::uint8_t>(marks[ii + nx * jj]).store(1, std::memory_order_relaxed);
   }, 4096);
-  const std::vector<CellId> band = parallel_collect<CellId>(
-      static_cast<std::size_t>(grid.num_cells()), [=](std::size_t c) { return marks[c] != 0; });
+  const std::vector<CellId> band =
+      parallel_collect_marked<CellId>(marks, static_cast<std::size_t>(grid.num_cells()));
   const Index* const start = bins.cell_start.data();
   const Index* const order = bins.order.data();
   const Vec2* const position = particles.position.data();

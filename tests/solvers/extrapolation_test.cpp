@@ -3,10 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <queue>
+#include <random>
 #include <vector>
 
 #include "grids/mac_grid.h"
@@ -148,6 +150,61 @@ TEST(ExtrapolateVelocity, FromOneFaceFillsADiamondOfFourTimesKFacesPerRing) {
       EXPECT_LE(std::abs(i - 8) + std::abs(j - 7), layers) << f;
     }
     EXPECT_EQ(set, filled + 1);
+  }
+}
+
+// Against a brute-force reference on random valid sets, on lattices with every kind of edge
+// (one cell wide or tall, odd sizes): each layer's faces are the invalid ones next to a face
+// valid before it, and each gets the mean of those neighbours' values, summed in the
+// face_neighbors order. Covers the MAC grid's row-by-row marking of the first front.
+TEST(ExtrapolateVelocity, RandomValidSetsMatchABruteForceLayerByLayerReference) {
+  std::mt19937 rng(7);
+  const std::array<std::array<Index, 2>, 6> sizes = {{{1, 1}, {1, 9}, {9, 1}, {2, 3}, {13, 7},
+                                                      {31, 29}}};
+  for (const auto [nx, ny] : sizes) {
+    const MacGrid grid(Box2{Vec2(0.0, 0.0), Vec2(1.0, 1.0)}, nx, ny);
+    for (double density : {0.02, 0.2, 0.6}) {
+      SCOPED_TRACE(testing::Message() << nx << " x " << ny << ", density " << density);
+      std::bernoulli_distribution pick(density);
+      std::uniform_real_distribution<double> value(-1.0, 1.0);
+      FaceField u = FaceField::Constant(grid.num_faces(), kNaN);
+      std::vector<std::uint8_t> valid(grid.num_faces(), 0);
+      for (FaceId f = 0; f < grid.num_faces(); ++f)
+        if (pick(rng)) {
+          valid[f] = 1;
+          u[f] = value(rng);
+        }
+      // The reference: layer by layer, from the faces valid before each layer.
+      FaceField want = u;
+      std::vector<std::uint8_t> want_valid = valid;
+      const int layers = 3;
+      std::size_t want_filled = 0;
+      for (int layer = 0; layer < layers; ++layer) {
+        const FaceField before = want;
+        const std::vector<std::uint8_t> valid_before = want_valid;
+        for (FaceId f = 0; f < grid.num_faces(); ++f) {
+          if (valid_before[f]) continue;
+          double sum = 0.0;
+          int count = 0;
+          for (FaceId nb : grid.face_neighbors(f))
+            if (valid_before[nb]) {
+              sum += before[nb];
+              ++count;
+            }
+          if (count == 0) continue;
+          want[f] = sum / count;
+          want_valid[f] = 1;
+          ++want_filled;
+        }
+      }
+      const std::size_t filled = extrapolate_velocity(grid, layers, valid, u);
+      EXPECT_EQ(filled, want_filled);
+      for (FaceId f = 0; f < grid.num_faces(); ++f) {
+        ASSERT_EQ(valid[f], want_valid[f]) << f;
+        if (want_valid[f]) EXPECT_EQ(std::memcmp(&u[f], &want[f], sizeof(double)), 0) << f;
+        else EXPECT_TRUE(std::isnan(u[f])) << f;
+      }
+    }
   }
 }
 
