@@ -21,8 +21,9 @@
 
 namespace tide {
 
-// Whether a fork-join costs well under a microsecond here (a team is open on this thread), so
-// that loops of a few microseconds are worth splitting.
+// Whether a fork-join costs only a few cache-line transfers here (a team is open on this
+// thread), so that loops of a few microseconds may be worth splitting (on the 2-core VM one
+// transfer is ~260 ns and a fork-join ~1-1.5 us; README, Method, "Parallelism").
 inline bool cheap_fork_join() { return ForkJoinTeam::current() != nullptr; }
 
 // Runs fn(i) for i in [0, n). Small loops run inline (no task overhead); so do loops started

@@ -153,6 +153,53 @@ double cell_divergence(const Grid& grid, const SolidGeometry& solids, const Face
   return flux / grid.cell_volume(c);
 }
 
+// The fluid's connected components (through open faces) and which touch air decide the pinned
+// rows. Against a breadth-first search on random fluid sets with random closed faces (many
+// small regions, some sealed off from the air, some not): the same components, numbered by
+// their first rows, the same air flags, and each sealed component pinned at its first row.
+TEST(AssemblePressureSystem, ComponentsAndPinnedRowsMatchABreadthFirstSearch) {
+  const MacGrid grid(kUnit, 23, 17);
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    SCOPED_TRACE(trial);
+    SolidGeometry solids = build_solid_geometry(grid, {});
+    std::bernoulli_distribution closed(0.1 + 0.03 * trial), fluid(0.85);
+    for (FaceId f = 0; f < grid.num_faces(); ++f)
+      if (closed(rng)) solids.face_fluid_fraction[f] = 0.0;
+    CellField phi(grid.num_cells());
+    for (CellId c = 0; c < grid.num_cells(); ++c) phi[c] = fluid(rng) ? -0.5 : 0.5;
+    const PressureSystem sys =
+        assemble_pressure_system(grid, solids, phi, FaceField::Zero(grid.num_faces()), kDt,
+                                 ProjectionParams{.density = kRho});
+    const Index n = static_cast<Index>(sys.row_cell.size());
+    std::vector<Index> want(n, -1), want_pinned;
+    std::vector<std::uint8_t> want_air;
+    for (Index start = 0; start < n; ++start) {
+      if (want[start] >= 0) continue;
+      const Index id = static_cast<Index>(want_air.size());
+      want_air.push_back(0);
+      std::vector<Index> queue = {start};
+      want[start] = id;
+      for (std::size_t k = 0; k < queue.size(); ++k)
+        for (const CellFace& cf : grid.cell_faces(sys.row_cell[queue[k]])) {
+          if (solids.face_fluid_fraction[cf.face] <= 0.0 || cf.neighbor == kNoCell) continue;
+          const Index nb = sys.cell_row[cf.neighbor];
+          if (nb < 0) {
+            want_air[id] = 1;
+          } else if (want[nb] < 0) {
+            want[nb] = id;
+            queue.push_back(nb);
+          }
+        }
+      if (!want_air[id]) want_pinned.push_back(start);
+    }
+    EXPECT_EQ(sys.row_component, want);
+    EXPECT_EQ(sys.component_touches_air, want_air);
+    EXPECT_EQ(sys.pinned_rows, want_pinned);
+    if (trial == 19) EXPECT_GT(want_pinned.size(), 3u);  // sealed regions were there to find
+  }
+}
+
 TEST(ProjectPressure, ClosedBoxFullOfFluidConvergesToAFinitePressure) {
   // All-Neumann (singular) system: one pinned row with rhs 0, the other rows' rhs the raw
   // -(rho/dt) flux minus its (round-off) mean. Every solver converges to a finite pressure.
