@@ -14,8 +14,8 @@ namespace {
 // task hand-off: a sweep over the seed scenes' ~6,000 unknowns takes ~20 us, and the hand-offs
 // cost more than the second core saves (measured on the double dam break with the halves, and
 // the PCG passes from 4,096 entries, split: 2.03 ms per solve at 2 threads against 1.92 at 1).
-// In a team (core/fork_join_team.h) a hand-off costs well under a microsecond, and the halves
-// split from kTeamParallelRows.
+// In a team (core/fork_join_team.h) a hand-off costs ~1-1.5 us (a few cache lines), and the
+// halves split from kTeamParallelRows.
 // At 1024^2 (the large dam break with mic0) the halves at once take the solve from 490 to
 // 346 ms per substep at 2 threads, with the same 193 iterations.
 constexpr std::size_t kParallelRows = 16384;
