@@ -57,18 +57,20 @@ void mark_first_front(const G& grid, const std::uint8_t* valid, std::uint8_t* qu
     const std::vector<std::uint8_t> zeros(static_cast<std::size_t>(nx) + 1, 0);
     for (const auto [base, sx, sy] : {std::array<Index, 3>{0, nx + 1, ny},
                                       std::array<Index, 3>{(nx + 1) * ny, nx, ny + 1}}) {
-      parallel_for(static_cast<std::size_t>(sy), [&, base = base, sx = sx, sy = sy](std::size_t row) {
-        const Index j = static_cast<Index>(row);
+      auto row = [&, base = base, sx = sx, sy = sy](std::size_t r) {
+        const Index j = static_cast<Index>(r);
         const std::uint8_t* const v = valid + base + j * sx;
         mark_row(v, j > 0 ? v - sx : zeros.data(), j + 1 < sy ? v + sx : zeros.data(),
                  queued + base + j * sx, sx);
-      }, 16);
+      };
+      parallel_for(static_cast<std::size_t>(sy), row, 16);
     }
   } else {
     parallel_for(static_cast<std::size_t>(grid.num_faces()), [&](std::size_t f) {
       if (!valid[f]) return;
       for (FaceId nb : grid.face_neighbors(static_cast<FaceId>(f)))
-        if (!valid[nb]) std::atomic_ref<std::uint8_t>(queued[nb]).store(1, std::memory_order_relaxed);
+        if (!valid[nb])
+          std::atomic_ref<std::uint8_t>(queued[nb]).store(1, std::memory_order_relaxed);
     }, 8192);
   }
 }

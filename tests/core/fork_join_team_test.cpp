@@ -168,11 +168,15 @@ TEST(ForkJoinTeam, CollectMarkedGivesTheMarkedIndicesInOrderAtAnyThreadCount) {
   // Sparse and dense byte arrays of sizes around the eight-byte words and the blocks, against
   // a plain loop; marks of any non-zero value count.
   std::uint64_t state = 12345;
-  auto next = [&] { return (state = state * 6364136223846793005ULL + 1442695040888963407ULL) >> 33; };
+  auto next = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;  // a 64-bit LCG
+    return state >> 33;
+  };
   for (std::size_t n : {0, 1, 7, 8, 9, 63, 16383, 16384, 16385, 100003}) {
     for (unsigned percent : {0u, 1u, 30u, 100u}) {
       std::vector<std::uint8_t> marks(n);
-      for (auto& m : marks) m = next() % 100 < percent ? static_cast<std::uint8_t>(1 + next() % 255) : 0;
+      for (auto& m : marks)
+        m = next() % 100 < percent ? static_cast<std::uint8_t>(1 + next() % 255) : 0;
       std::vector<int> want;
       for (std::size_t i = 0; i < n; ++i)
         if (marks[i] != 0) want.push_back(static_cast<int>(i));
