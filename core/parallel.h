@@ -128,26 +128,40 @@ double parallel_max(std::size_t n, double identity, Fn&& value) {
                                  [](double a, double b) { return a > b ? a : b; });
 }
 
-// The indices i in [0, n) with keep(i), in increasing order: fixed blocks are scanned in
-// parallel, counted, and copied to their offsets, so the result is the same at any thread count.
-template <class Index, class Keep>
-std::vector<Index> parallel_collect(std::size_t n, Keep&& keep, std::size_t block = 16384) {
+// The skeleton of the collects below: fixed blocks of [0, n) are counted in parallel
+// (count(begin, end)), their offsets summed, and each block's kept indices written from its
+// offset in parallel (write(begin, end, out) returns nothing), so the result is the same at any
+// thread count.
+template <class Index, class Count, class Write>
+std::vector<Index> collect_in_blocks(std::size_t n, std::size_t block, Count&& count,
+                                     Write&& write) {
   const std::size_t blocks = (n + block - 1) / block;
   std::vector<std::size_t> offset(blocks + 1, 0);
   parallel_for(blocks, [&](std::size_t b) {
-    std::size_t count = 0;
-    for (std::size_t i = b * block, end = std::min(n, (b + 1) * block); i < end; ++i)
-      count += keep(i) ? 1 : 0;
-    offset[b + 1] = count;
+    offset[b + 1] = count(b * block, std::min(n, (b + 1) * block));
   }, 1);
   for (std::size_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
   std::vector<Index> out(offset[blocks]);
   parallel_for(blocks, [&](std::size_t b) {
-    std::size_t k = offset[b];
-    for (std::size_t i = b * block, end = std::min(n, (b + 1) * block); i < end; ++i)
-      if (keep(i)) out[k++] = static_cast<Index>(i);
+    write(b * block, std::min(n, (b + 1) * block), out.data() + offset[b]);
   }, 1);
   return out;
+}
+
+// The indices i in [0, n) with keep(i), in increasing order.
+template <class Index, class Keep>
+std::vector<Index> parallel_collect(std::size_t n, Keep&& keep, std::size_t block = 16384) {
+  return collect_in_blocks<Index>(
+      n, block,
+      [&](std::size_t begin, std::size_t end) {
+        std::size_t count = 0;
+        for (std::size_t i = begin; i < end; ++i) count += keep(i) ? 1 : 0;
+        return count;
+      },
+      [&](std::size_t begin, std::size_t end, Index* out) {
+        for (std::size_t i = begin; i < end; ++i)
+          if (keep(i)) *out++ = static_cast<Index>(i);
+      });
 }
 
 // parallel_collect for a byte array: the indices i in [0, n) with marks[i] != 0, in increasing
@@ -170,21 +184,16 @@ std::vector<Index> parallel_collect_marked(const std::uint8_t* marks, std::size_
     for (; i < end; ++i)
       if (marks[i] != 0) emit(i);
   };
-  const std::size_t blocks = (n + block - 1) / block;
-  std::vector<std::size_t> offset(blocks + 1, 0);
-  parallel_for(blocks, [&](std::size_t b) {
-    std::size_t count = 0;
-    scan(b * block, std::min(n, (b + 1) * block), [&](std::size_t) { ++count; });
-    offset[b + 1] = count;
-  }, 1);
-  for (std::size_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
-  std::vector<Index> out(offset[blocks]);
-  parallel_for(blocks, [&](std::size_t b) {
-    Index* next = out.data() + offset[b];
-    scan(b * block, std::min(n, (b + 1) * block),
-         [&](std::size_t i) { *next++ = static_cast<Index>(i); });
-  }, 1);
-  return out;
+  return collect_in_blocks<Index>(
+      n, block,
+      [&](std::size_t begin, std::size_t end) {
+        std::size_t count = 0;
+        scan(begin, end, [&](std::size_t) { ++count; });
+        return count;
+      },
+      [&](std::size_t begin, std::size_t end, Index* out) {
+        scan(begin, end, [&](std::size_t i) { *out++ = static_cast<Index>(i); });
+      });
 }
 
 // Limits oneTBB to `threads` workers while alive (0 = all cores).

@@ -76,8 +76,8 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
         // Faces no particle reached get the velocity of their neighbours (Batty's flip2d does
         // the same): the level set marks cells liquid up to r beyond the particles, and a 0
         // left on their faces would read as a velocity jump to the projection and brake a
-        // moving blob.
-        // (Through local pointers: a byte store through the vector reloads its data pointer.)
+        // moving blob. (Through local pointers: a byte store through the vector would reload
+        // its data pointer every face.)
         s.face_valid.resize(grid.num_faces());
         const double* const weight = s.face_weight.data();
         std::uint8_t* const valid = s.face_valid.data();
