@@ -11,6 +11,7 @@
 #include "core/parallel.h"
 #include "core/timer.h"
 #include "solvers/linear_solver.h"
+#include "solvers/padded_rows.h"
 
 namespace tide::pcg {
 
@@ -29,18 +30,6 @@ inline std::size_t grain(std::size_t n) {
   return n < kParallelFrom && !cheap_fork_join() ? n : kBlock;
 }
 
-inline void multiply(const SparseMatrix& a, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const double* value = a.valuePtr();
-  const std::size_t n = static_cast<std::size_t>(a.rows());
-  parallel_for(n, [&](std::size_t i) {
-    double s = 0.0;
-    for (int k = outer[i]; k < outer[i + 1]; ++k) s += value[k] * x[inner[k]];
-    y[i] = s;
-  }, grain(n));
-}
-
 inline double dot(const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
   return parallel_sum(static_cast<std::size_t>(u.size()),
                       [&](std::size_t i) { return u[i] * v[i]; }, kBlock, kParallelFrom);
@@ -55,27 +44,21 @@ double fused_pass(std::size_t n, RowPass&& row_pass) {
                                kParallelFrom);
 }
 
-// Solves a x = b from the guess in x; precondition(r, z) writes z = M r. Fills iterations,
-// residual (relative to ||b||, b != 0) and converged of `report`.
-//
-// The vector updates are fused into three passes per iteration besides the preconditioner:
-// q = A p is carried as A z + beta q (A p_new = A z + beta A p_old), so the new direction, its
-// product and p.q come out of one pass over the matrix, and r.r comes with the x, r update.
-template <class Precondition>
-void solve(const SparseMatrix& a, const Eigen::VectorXd& b, double target, int max_iterations,
-           Precondition&& precondition, Eigen::VectorXd& x, SolveReport& report) {
+// PCG over the matrix's rows read as padded rows of width W (W = 0: its CSR rows); see solve.
+template <int W, class Precondition>
+void solve_rows(const SparseMatrix& a, const PaddedRows& rows, const Eigen::VectorXd& b,
+                double target, int max_iterations, Precondition&& precondition,
+                Eigen::VectorXd& x, SolveReport& report) {
   const std::size_t n = static_cast<std::size_t>(a.rows());
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const double* value = a.valuePtr();
   Eigen::VectorXd r(n), z(n), p(n), q(n);
-  multiply(a, x, q);
-  parallel_for(n, [&](std::size_t i) { r[i] = b[i] - q[i]; }, grain(n));
+  parallel_for(n, [&](std::size_t i) { r[i] = b[i] - row_times<W>(a, rows, i, x.data()); },
+               grain(n));
   double r_norm = std::sqrt(dot(r, r));
   if (r_norm > target) {
     precondition(r, z);
     p = z;
-    multiply(a, p, q);
+    parallel_for(n, [&](std::size_t i) { q[i] = row_times<W>(a, rows, i, p.data()); },
+                 grain(n));
     double rz = dot(r, z);
     double p_dot_q = dot(p, q);
     for (int it = 1; it <= max_iterations; ++it) {
@@ -98,9 +81,7 @@ void solve(const SparseMatrix& a, const Eigen::VectorXd& b, double target, int m
       p_dot_q = fused_pass(n, [&](std::size_t begin, std::size_t end) {
         double sum = 0.0;
         for (std::size_t i = begin; i < end; ++i) {
-          double az = 0.0;
-          for (int k = outer[i]; k < outer[i + 1]; ++k) az += value[k] * z[inner[k]];
-          q[i] = az + beta * q[i];
+          q[i] = row_times<W>(a, rows, i, z.data()) + beta * q[i];
           p[i] = z[i] + beta * p[i];
           sum += p[i] * q[i];
         }
@@ -111,6 +92,24 @@ void solve(const SparseMatrix& a, const Eigen::VectorXd& b, double target, int m
   }
   report.residual = r_norm / std::sqrt(dot(b, b));
   report.converged = r_norm <= target;
+}
+
+// Solves a x = b from the guess in x; precondition(r, z) writes z = M r. Fills iterations,
+// residual (relative to ||b||, b != 0) and converged of `report`.
+//
+// The vector updates are fused into three passes per iteration besides the preconditioner:
+// q = A p is carried as A z + beta q (A p_new = A z + beta A p_old), so the new direction, its
+// product and p.q come out of one pass over the matrix, and r.r comes with the x, r update.
+// The matrix is read as rows padded to one width (solvers/padded_rows.h: the same products bit
+// for bit, without the mispredicted loop exits of its CSR rows).
+template <class Precondition>
+void solve(const SparseMatrix& a, const Eigen::VectorXd& b, double target, int max_iterations,
+           Precondition&& precondition, Eigen::VectorXd& x, SolveReport& report) {
+  const PaddedRows rows = pad_rows(a);
+  with_row_width(rows, [&](auto width) {
+    solve_rows<decltype(width)::value>(a, rows, b, target, max_iterations, precondition, x,
+                                       report);
+  });
 }
 
 // A whole preconditioned solve as a LinearSolver reports it: x = 0 for b = 0; otherwise

@@ -36,6 +36,7 @@ tide_test_executable(tide_solvers_tests
   solvers/cholmod_solver_test.cpp
   solvers/mgpcg_solver_test.cpp
   solvers/mic0_solver_test.cpp
+  solvers/padded_rows_test.cpp
   solvers/pressure_projection_test.cpp
   solvers/surface_curvature_test.cpp
   solvers/viscosity_test.cpp
