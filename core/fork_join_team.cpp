@@ -1,14 +1,11 @@
 #include "core/fork_join_team.h"
 
 #include <algorithm>
-#include <thread>
 
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#endif
+#include "core/spin_wait.h"
 
 namespace tide {
 namespace {
@@ -30,18 +27,6 @@ std::uint64_t lo_of(std::uint64_t next) { return (next >> kChunkBits) & kChunkMa
 std::uint64_t hi_of(std::uint64_t next) { return next & kChunkMask; }
 std::uint64_t pack(std::uint64_t tag, std::uint64_t lo, std::uint64_t hi) {
   return tag << (2 * kChunkBits) | lo << kChunkBits | hi;
-}
-
-// One step of a busy wait: a pause while the wait is young, then a yield, so that a helper
-// waiting on a loaded machine gives its core to whoever needs it.
-void relax(unsigned& spins) {
-  if (++spins < 4096) {
-#if defined(__x86_64__) || defined(__i386__)
-    _mm_pause();
-#endif
-  } else {
-    std::this_thread::yield();
-  }
 }
 
 }  // namespace
@@ -119,7 +104,7 @@ void ForkJoinTeam::run_job(std::size_t chunks, Call call, void* context) {
     while (claim_and_run(job, false)) {
     }
     unsigned spins = 0;
-    while (done_.load() != chunks) relax(spins);
+    while (done_.load() != chunks) spin_relax(spins);
   } else {
     run_chunk(call, context, 0);
   }
@@ -131,6 +116,7 @@ void ForkJoinTeam::run_job(std::size_t chunks, Call call, void* context) {
 }
 
 void ForkJoinTeam::help() {
+  running_helpers_.fetch_add(1);
   std::uint64_t seen = 0;
   unsigned spins = 0;
   while (!stop_.load()) {
@@ -141,9 +127,10 @@ void ForkJoinTeam::help() {
       }
       spins = 0;
     } else {
-      relax(spins);
+      spin_relax(spins);
     }
   }
+  running_helpers_.fetch_sub(1);
 }
 
 TeamRegion::TeamRegion(int max_threads) {

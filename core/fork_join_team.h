@@ -51,6 +51,9 @@ class ForkJoinTeam {
   }
 
   int size() const { return 1 + helpers_; }
+  // Whether every helper has started and will take its share of the next job (until the region
+  // closes). Until then a job may run on the leader alone.
+  bool helpers_running() const { return running_helpers_.load() == helpers_; }
 
  private:
   friend class TeamRegion;
@@ -73,6 +76,7 @@ class ForkJoinTeam {
   std::atomic<Call> call_{nullptr};
   std::atomic<void*> context_{nullptr};
   std::atomic<bool> stop_{false};
+  std::atomic<int> running_helpers_{0};
   std::mutex error_mutex_;
   std::exception_ptr error_;
 };

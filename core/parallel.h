@@ -63,6 +63,18 @@ void parallel_invoke(First&& first, Second&& second) {
   }
 }
 
+// Runs side(0) and side(1) at once, one on each thread of the team this thread leads, each from
+// start to end (they may meet through a ThreadPair, core/thread_pair.h, so each must run on its
+// own thread, and neither may throw). Only in a team of exactly two whose helper is running;
+// otherwise returns false without running anything.
+template <class Side>
+bool run_on_thread_pair(Side&& side) {
+  ForkJoinTeam* team = ForkJoinTeam::current();
+  if (team == nullptr || team->size() != 2 || !team->helpers_running()) return false;
+  team->for_each_chunk(2, [&](std::size_t k) { side(static_cast<int>(k)); });
+  return true;
+}
+
 // Deterministic reduction over fixed blocks of `block` indices: block_value(begin, end) gives
 // each block's partial result and the partials are combined in block order, independent of
 // which thread computed them. Below `parallel_from` indices one thread does all the blocks

@@ -186,49 +186,95 @@ void Mic0PcgSolver::factor(const SparseMatrix& a) {
   }, task_grain(blocks_.size(), rows));
 }
 
+void Mic0PcgSolver::forward_sweep(int first, int last, int step, double previous,
+                                  const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
+  sweep(first, last, step, inv_sqrt_pivot_.data(), r.data(), earlier_.start.data(),
+        earlier_.column.data(), earlier_.coefficient.data(), earlier_.chain_coefficient.data(),
+        previous, z.data());
+}
+
+// The backward sweep reads q (the forward result) from z and overwrites it in place.
+void Mic0PcgSolver::backward_sweep(int first, int last, int step, double previous,
+                                   Eigen::VectorXd& z) const {
+  sweep(first, last, step, inv_sqrt_pivot_.data(), z.data(), later_.start.data(),
+        later_.column.data(), later_.coefficient.data(), later_.chain_coefficient.data(), previous,
+        z.data());
+}
+
 void Mic0PcgSolver::apply_preconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
-  const double* p = inv_sqrt_pivot_.data();
-  double* out = z.data();
   const std::size_t rows = static_cast<std::size_t>(r.size());
   const std::size_t halves = task_grain(2 * blocks_.size(), rows);
   const std::size_t interfaces = task_grain(blocks_.size(), rows);
-  auto forward = [&](int first, int last, int step, double previous) {
-    sweep(first, last, step, p, r.data(), earlier_.start.data(), earlier_.column.data(),
-          earlier_.coefficient.data(), earlier_.chain_coefficient.data(), previous, out);
-  };
-  // The backward sweep reads q (the forward result) from z and overwrites it in place.
-  auto backward = [&](int first, int last, int step, double previous) {
-    sweep(first, last, step, p, out, later_.start.data(), later_.column.data(),
-          later_.coefficient.data(), later_.chain_coefficient.data(), previous, out);
-  };
   // L q = r: both halves of each block at once, then the interface rows of the upper half.
   parallel_for(2 * blocks_.size(), [&](std::size_t task) {
     const Block& b = blocks_[task / 2];
-    if (task % 2 == 0) forward(b.begin, b.middle, 1, 0.0);
-    else forward(b.end - 1, b.interface_end - 1, -1, 0.0);
+    if (task % 2 == 0) forward_sweep(b.begin, b.middle, 1, 0.0, r, z);
+    else forward_sweep(b.end - 1, b.interface_end - 1, -1, 0.0, r, z);
   }, halves);
   parallel_for(blocks_.size(), [&](std::size_t k) {
     const Block& b = blocks_[k];
-    forward(b.interface_end - 1, b.middle - 1, -1, b.interface_end < b.end ? out[b.interface_end] : 0.0);
+    forward_sweep(b.interface_end - 1, b.middle - 1, -1,
+                  b.interface_end < b.end ? z[b.interface_end] : 0.0, r, z);
   }, interfaces);
   // L^T z = q: the interface rows first, then both halves at once.
   parallel_for(blocks_.size(), [&](std::size_t k) {
     const Block& b = blocks_[k];
-    backward(b.middle, b.interface_end, 1, 0.0);
+    backward_sweep(b.middle, b.interface_end, 1, 0.0, z);
   }, interfaces);
   parallel_for(2 * blocks_.size(), [&](std::size_t task) {
     const Block& b = blocks_[task / 2];
-    if (task % 2 == 0) backward(b.middle - 1, b.begin - 1, -1, 0.0);
-    else backward(b.interface_end, b.end, 1, b.interface_end > b.middle ? out[b.interface_end - 1] : 0.0);
+    if (task % 2 == 0)
+      backward_sweep(b.middle - 1, b.begin - 1, -1, 0.0, z);
+    else
+      backward_sweep(b.interface_end, b.end, 1,
+                     b.interface_end > b.middle ? z[b.interface_end - 1] : 0.0, z);
   }, halves);
+}
+
+bool Mic0PcgSolver::halves_available(std::size_t rows) const {
+  return blocks_.size() == 1 && blocks_[0].middle < blocks_[0].end &&
+         task_grain(2, rows) == 1;
+}
+
+void Mic0PcgSolver::apply_half(int side, const Eigen::VectorXd& r, Eigen::VectorXd& z,
+                               ThreadPair::Side& sync) const {
+  // apply_preconditioner's sweeps, split where they meet: the lower half's side writes its
+  // forward sweep and waits for the interface's backward values; the upper half's side waits
+  // for the lower half's forward values before the interface rows (which read them).
+  const Block& b = blocks_[0];
+  if (side == 0) {
+    forward_sweep(b.begin, b.middle, 1, 0.0, r, z);
+    sync.signal();
+    sync.wait();
+    backward_sweep(b.middle - 1, b.begin - 1, -1, 0.0, z);
+  } else {
+    forward_sweep(b.end - 1, b.interface_end - 1, -1, 0.0, r, z);
+    sync.wait();
+    forward_sweep(b.interface_end - 1, b.middle - 1, -1,
+                  b.interface_end < b.end ? z[b.interface_end] : 0.0, r, z);
+    backward_sweep(b.middle, b.interface_end, 1, 0.0, z);
+    sync.signal();
+    backward_sweep(b.interface_end, b.end, 1,
+                   b.interface_end > b.middle ? z[b.interface_end - 1] : 0.0, z);
+  }
 }
 
 SolveReport Mic0PcgSolver::solve_scaled(const SparseMatrix& a, const SystemLayout& /*layout*/,
                                         const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                         double tolerance_scale) {
+  // The twisted order's halves, for a PCG on a pair of threads (solvers/pcg.h).
+  struct Halves {
+    const Mic0PcgSolver& solver;
+    bool available(std::size_t rows) const { return solver.halves_available(rows); }
+    std::size_t split_row() const { return static_cast<std::size_t>(solver.blocks_[0].middle); }
+    void run(int side, const Eigen::VectorXd& r, Eigen::VectorXd& z, ThreadPair::Side& sync) const {
+      solver.apply_half(side, r, z, sync);
+    }
+  };
   return pcg::solve_timed(
       config_, a, b, x, tolerance_scale, [&] { factor(a); },
-      [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { apply_preconditioner(r, z); });
+      [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { apply_preconditioner(r, z); },
+      Halves{*this});
 }
 
 }  // namespace tide

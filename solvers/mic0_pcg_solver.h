@@ -17,7 +17,10 @@
 // lower half (about one grid row). The forward sweep then runs both halves at once and only
 // the interface after them; the backward sweep the interface first and the halves at once.
 // Unlike cutting the rows into independent blocks, no coupling is dropped, so the iteration
-// count stays that of the natural order (measured below), and two cores share the sweeps.
+// count stays that of the natural order (measured below), and two cores share the sweeps. In a
+// team of two threads the whole iteration runs that way: each thread sweeps its half and does
+// the vector passes over about its half of the rows, the two meeting only where one reads the
+// other's values (solvers/pcg.h, iterate_on_thread_pair).
 //
 // `blocks` cuts the rows further into independent ranges whose couplings the factor drops
 // (block Jacobi); measured: 2 natural-order blocks raise the seed scenes' iterations from 34 to
@@ -31,6 +34,7 @@
 
 #include <vector>
 
+#include "core/thread_pair.h"
 #include "solvers/linear_solver.h"
 
 namespace tide {
@@ -72,6 +76,14 @@ class Mic0PcgSolver final : public LinearSolver {
   void factor(const SparseMatrix& a);
   void factor_row(const SparseMatrix& a, const Block& block, int i);
   void apply_preconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
+  void forward_sweep(int first, int last, int step, double previous, const Eigen::VectorXd& r,
+                     Eigen::VectorXd& z) const;
+  void backward_sweep(int first, int last, int step, double previous, Eigen::VectorXd& z) const;
+  // The preconditioner as two halves on a pair of threads (solvers/pcg.h): whether it splits
+  // for this many rows (one twisted block, large enough), and one side's share.
+  bool halves_available(std::size_t rows) const;
+  void apply_half(int side, const Eigen::VectorXd& r, Eigen::VectorXd& z,
+                  ThreadPair::Side& sync) const;
 
   LinearSolverConfig config_;
   Mic0Params params_;

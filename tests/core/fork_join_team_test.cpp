@@ -1,10 +1,13 @@
 // The fork-join team behind core/parallel.h's loops inside a TeamRegion: every index once,
 // reductions bitwise equal to the serial ones, exceptions carried to the caller, nesting safe,
-// and no team where only one thread is allowed.
+// and no team where only one thread is allowed. A thread pair's handshakes order what the two
+// sides write.
 
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <cstdint>
 #include <cmath>
 #include <stdexcept>
@@ -12,6 +15,7 @@
 
 #include "core/fork_join_team.h"
 #include "core/parallel.h"
+#include "core/thread_pair.h"
 
 namespace tide {
 namespace {
@@ -188,6 +192,64 @@ TEST(ForkJoinTeam, CollectMarkedGivesTheMarkedIndicesInOrderAtAnyThreadCount) {
       }
     }
   }
+}
+
+// Waits (up to ~10 s) until the team's helper has started, as a job of two sides needs.
+bool helper_started() {
+  for (int k = 0; k < 100000; ++k) {
+    if (ForkJoinTeam::current()->helpers_running()) return true;
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+  return false;
+}
+
+TEST(ThreadPair, RunsBothSidesAtOnceOnlyInATeamOfTwoWithItsHelperRunning) {
+  {
+    const ThreadLimit limit(1);
+    const TeamRegion region;
+    EXPECT_FALSE(run_on_thread_pair([](int) { ADD_FAILURE() << "ran without a team"; }));
+  }
+  const ThreadLimit limit(2);
+  const TeamRegion region;
+  ASSERT_NE(ForkJoinTeam::current(), nullptr);
+  ASSERT_TRUE(helper_started());
+  std::atomic<int> ran[2] = {0, 0};
+  ThreadPair pair;
+  // Each side waits for the other before it ends, so one thread could not run both.
+  EXPECT_TRUE(run_on_thread_pair([&](int side) {
+    ThreadPair::Side sync(pair, side);
+    ran[side].fetch_add(1);
+    sync.barrier();
+  }));
+  EXPECT_EQ(ran[0].load(), 1);
+  EXPECT_EQ(ran[1].load(), 1);
+}
+
+TEST(ThreadPair, EachSideSeesWhatTheOtherWroteBeforeItsSignal) {
+  // Known answer: a relay over 20,000 rounds. In each round side 0 writes a value and
+  // signals, side 1 waits, reads it and writes back its square root, then both meet at a
+  // barrier and side 0 checks the answer; a missing handshake shows up as a stale value.
+  const ThreadLimit limit(2);
+  const TeamRegion region;
+  ASSERT_TRUE(helper_started());
+  ThreadPair pair;
+  std::vector<double> put(20000, -1.0), got(20000, -1.0);
+  int wrong = 0;
+  ASSERT_TRUE(run_on_thread_pair([&](int side) {
+    ThreadPair::Side sync(pair, side);
+    for (std::size_t k = 0; k < put.size(); ++k) {
+      if (side == 0) {
+        put[k] = static_cast<double>(k * k);
+        sync.signal();
+      } else {
+        sync.wait();
+        got[k] = std::sqrt(put[k]);
+      }
+      sync.barrier();
+      if (side == 0 && got[k] != static_cast<double>(k)) ++wrong;
+    }
+  }));
+  EXPECT_EQ(wrong, 0);
 }
 
 }  // namespace

@@ -8,10 +8,15 @@
 //   a full-MIC pivot to zero or below, where the fallback (rightly) breaks the identity.
 // - The twisted order keeps the natural order's iteration count (it drops no coupling), where
 //   two independent blocks do not.
-// - The result is the same bit for bit at 1 and 2 threads.
+// - The result is the same bit for bit at 1 and 2 threads, also where the two threads of a
+//   team run the PCG's iterations as two halves (solvers/pcg.h, iterate_on_thread_pair).
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
+#include "core/fork_join_team.h"
 #include "core/parallel.h"
 #include "grids/mac_grid.h"
 #include "grids/solid_geometry.h"
@@ -99,6 +104,39 @@ TEST(Mic0, SameBitsAtOneAndTwoThreads) {
     }
     ASSERT_EQ(one.size(), two.size());
     for (Index i = 0; i < one.size(); ++i) ASSERT_EQ(one[i], two[i]) << "blocks " << blocks << " row " << i;
+  }
+}
+
+TEST(Mic0, SameBitsWhenATeamOfTwoRunsTheIterationsAsTwoHalves) {
+  // Systems from 2,100 to 28,000 rows, so the halves' split falls at different places in the
+  // PCG's blocks of rows (a block holding rows of both halves included), natural order (no
+  // halves) against twisted.
+  for (Index n : {72, 97, 150, 256}) {
+    const PoolSystem s = pool_system(n);
+    const Eigen::VectorXd b = smooth_rhs(s.a);
+    for (bool twisted : {true, false}) {
+      Eigen::VectorXd one, two;
+      SolveReport report_one, report_two;
+      {
+        ThreadLimit limit(1);
+        report_one = solve(s.a, b, Mic0Params{.twisted = twisted}, 1e-10, 1000, one);
+      }
+      {
+        ThreadLimit limit(2);
+        TeamRegion region;
+        ASSERT_NE(ForkJoinTeam::current(), nullptr);
+        for (int k = 0; k < 100000 && !ForkJoinTeam::current()->helpers_running(); ++k)
+          std::this_thread::sleep_for(std::chrono::microseconds(100));
+        ASSERT_TRUE(ForkJoinTeam::current()->helpers_running());
+        report_two = solve(s.a, b, Mic0Params{.twisted = twisted}, 1e-10, 1000, two);
+      }
+      ASSERT_GT(s.a.rows(), 2048) << "too small for the halves";
+      EXPECT_EQ(report_one.iterations, report_two.iterations);
+      EXPECT_EQ(report_one.residual, report_two.residual);
+      ASSERT_EQ(one.size(), two.size());
+      for (Index i = 0; i < one.size(); ++i)
+        ASSERT_EQ(one[i], two[i]) << n << " cells, twisted " << twisted << ", row " << i;
+    }
   }
 }
 
