@@ -24,12 +24,23 @@ void bin_particles(const Grid& grid, const Particles& particles, ParticleBins& b
   bins.cell_start.assign(cells + 1, 0);
   bins.order.resize(n);
   if (n < kParallelBinning) {
-    // Counting sort: count, exclusive prefix sum, stable placement.
-    for (std::size_t p = 0; p < n; ++p) ++bins.cell_start[bins.particle_cell[p] + 1];
-    for (Index c = 0; c < cells; ++c) bins.cell_start[c + 1] += bins.cell_start[c];
-    std::vector<Index> next(bins.cell_start.begin(), bins.cell_start.end() - 1);
-    for (std::size_t p = 0; p < n; ++p)
-      bins.order[next[bins.particle_cell[p]]++] = static_cast<Index>(p);
+    // Counting sort in three passes: count into start[c], an inclusive prefix sum that also
+    // lists the occupied cells (start[c] is then the end of c), and a placement from the last
+    // particle to the first that moves each start[c] back to the start of c. Stable: a cell's
+    // particles land in increasing index.
+    Index* const start = bins.cell_start.data();
+    const CellId* const cell_of = bins.particle_cell.data();
+    for (std::size_t p = 0; p < n; ++p) ++start[cell_of[p]];
+    bins.occupied.clear();
+    Index end = 0;
+    for (Index c = 0; c < cells; ++c) {
+      if (start[c] > 0) bins.occupied.push_back(c);
+      end += start[c];
+      start[c] = end;
+    }
+    start[cells] = static_cast<Index>(n);
+    Index* const order = bins.order.data();
+    for (std::size_t p = n; p-- > 0;) order[--start[cell_of[p]]] = static_cast<Index>(p);
   } else {
     // The same result in parallel: integer counts by atomic increments (exact in any order),
     // placement by atomic cursors, then each cell's few particles sorted by index, which
@@ -45,10 +56,10 @@ void bin_particles(const Grid& grid, const Particles& particles, ParticleBins& b
                              .fetch_add(1, std::memory_order_relaxed);
       bins.order[slot] = static_cast<Index>(p);
     }, 8192);
+    bins.occupied = parallel_collect<CellId>(static_cast<std::size_t>(cells), [&](std::size_t c) {
+      return bins.cell_start[c + 1] > bins.cell_start[c];
+    });
   }
-  bins.occupied = parallel_collect<CellId>(static_cast<std::size_t>(cells), [&](std::size_t c) {
-    return bins.cell_start[c + 1] > bins.cell_start[c];
-  });
   if (n >= kParallelBinning) {
     parallel_for(bins.occupied.size(), [&](std::size_t k) {
       const CellId c = bins.occupied[k];

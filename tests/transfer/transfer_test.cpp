@@ -9,6 +9,7 @@
 #include "transfer/sample_on_faces.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -374,6 +375,45 @@ TEST(BinParticles, LargeParticleSetsBinLikeAStableSortAtAnyThreadCount) {
     std::sort(occupied.begin(), occupied.end());
     occupied.erase(std::unique(occupied.begin(), occupied.end()), occupied.end());
     EXPECT_EQ(bins.occupied, occupied);
+  }
+}
+
+// The stripe walk visits the occupied cells only, but in the order of the full walk it
+// replaced: even stripes, then odd ones; inside a stripe row by row, left to right, each cell's
+// particles in bin order. The reference walks every cell of every stripe.
+TEST(ColumnStripes, VisitEveryParticleOnceInTheFixedStripeRowCellOrder) {
+  std::mt19937 rng(3);
+  for (const auto& [nx, ny] : {std::pair<Index, Index>{200, 9}, {70, 23}, {3, 5}}) {
+    const MacGrid grid(Box2(Vec2(0.0, 0.0), Vec2(1.0, 0.5)), nx, ny);
+    std::uniform_real_distribution<double> ux(0.0, 1.0), uy(0.0, 0.5);
+    Particles q;
+    // Clustered and sparse: half the particles in the left fifth and none in the middle half
+    // of the height, so many cells and whole rows stay empty.
+    for (int k = 0; k < 3000; ++k) {
+      const double y = 0.25 * uy(rng);
+      q.push_back(Vec2(k % 2 ? ux(rng) : 0.2 * ux(rng), k % 3 ? y : 0.5 - y), Vec2::Zero());
+    }
+    ParticleBins bins;
+    bin_particles(grid, q, bins);
+    const Index width = std::max<Index>(2, nx / 32);
+    const Index stripes = (nx + width - 1) / width;
+    std::vector<Index> want;
+    for (Index parity = 0; parity < 2; ++parity)
+      for (Index stripe = parity; stripe < stripes; stripe += 2)
+        for (Index j = 0; j < ny; ++j)
+          for (Index i = stripe * width; i < std::min(nx, (stripe + 1) * width); ++i)
+            for (Index p : bins.particles_in(grid.cell(i, j))) want.push_back(p);
+    ASSERT_EQ(want.size(), q.size());
+    {
+      ThreadLimit limit(1);
+      std::vector<Index> got;
+      for_each_particle_in_column_stripes(grid, bins, [&](Index p) { got.push_back(p); });
+      EXPECT_EQ(got, want) << nx << " x " << ny;
+    }
+    ThreadLimit limit(2);
+    std::vector<std::atomic<int>> visits(q.size());
+    for_each_particle_in_column_stripes(grid, bins, [&](Index p) { visits[p].fetch_add(1); });
+    for (std::size_t k = 0; k < q.size(); ++k) ASSERT_EQ(visits[k].load(), 1) << k;
   }
 }
 
