@@ -32,27 +32,12 @@ inline double face_flux(const G& grid, const SolidGeometry& solids, const CellFa
          (w * u[cf.face] + (1.0 - w) * solids.face_solid_velocity[cf.face]);
 }
 
+// The connected components of the unknowns through open faces (sys.row_component) and whether
+// each has an open face to air (sys.component_touches_air): a depth-first search from every
+// unlabelled row, in increasing row order.
 template <class G>
-PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
-                               const CellField& liquid_phi, double min_surface_fraction) {
-  PressureSystem sys;
-  const Index cells = grid.num_cells();
-  const FaceField& w = solids.face_fluid_fraction;
-  // Unknowns: fluid cells with an open face, in increasing cell id.
-  sys.row_cell = parallel_collect<CellId>(static_cast<std::size_t>(cells), [&](std::size_t ci) {
-    const CellId c = static_cast<CellId>(ci);
-    if (liquid_phi[c] >= 0.0) return false;
-    for (const CellFace& cf : grid.cell_faces(c))
-      if (w[cf.face] > 0.0) return true;
-    return false;
-  });
+void label_components(const G& grid, const FaceField& w, PressureSystem& sys) {
   const Index n = static_cast<Index>(sys.row_cell.size());
-  sys.cell_row.assign(cells, -1);
-  parallel_for(static_cast<std::size_t>(n),
-               [&](std::size_t row) { sys.cell_row[sys.row_cell[row]] = static_cast<Index>(row); });
-  sys.rhs.setZero(n);
-
-  // Connected components of the fluid through open faces; note which ones touch air.
   sys.row_component.assign(n, -1);
   std::vector<Index>& component = sys.row_component;
   std::vector<std::uint8_t>& touches_air = sys.component_touches_air;
@@ -82,38 +67,87 @@ PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
       }
     }
   }
-  std::vector<Index> pin_of_component(touches_air.size(), -1);
-  for (Index row = 0; row < n; ++row)
-    if (!touches_air[component[row]] && pin_of_component[component[row]] < 0) {
-      pin_of_component[component[row]] = row;
+}
+
+// The system's rows and matrix (and its components, pinned rows, zero right-hand side);
+// beside(sys) runs after the component labelling, on the labelling's thread (work that needs
+// only the rows: the right-hand side).
+template <class G, class Beside>
+PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
+                               const CellField& liquid_phi, double min_surface_fraction,
+                               Beside&& beside) {
+  PressureSystem sys;
+  const Index cells = grid.num_cells();
+  const FaceField& w = solids.face_fluid_fraction;
+  // Unknowns: fluid cells with an open face, in increasing cell id.
+  sys.row_cell = parallel_collect<CellId>(static_cast<std::size_t>(cells), [&](std::size_t ci) {
+    const CellId c = static_cast<CellId>(ci);
+    if (liquid_phi[c] >= 0.0) return false;
+    for (const CellFace& cf : grid.cell_faces(c))
+      if (w[cf.face] > 0.0) return true;
+    return false;
+  });
+  const Index n = static_cast<Index>(sys.row_cell.size());
+  sys.cell_row.assign(cells, -1);
+  parallel_for(static_cast<std::size_t>(n),
+               [&](std::size_t row) { sys.cell_row[sys.row_cell[row]] = static_cast<Index>(row); });
+  sys.rhs.setZero(n);
+
+  // The matrix's rows, in increasing cell order. pinned(row): the row of a closed component
+  // whose equation is replaced by p = 0 (null: no closed component, then no row is pinned).
+  const std::vector<Index>* pin_of_component = nullptr;
+  auto build_matrix = [&] {
+    auto pinned = [&](Index row) {
+      return pin_of_component != nullptr &&
+             (*pin_of_component)[sys.row_component[row]] == row;
+    };
+    build_csr_parallel(n, [&](Index row, CsrBuilder::RowEntries& entries) {
+      const CellId c = sys.row_cell[row];
+      const bool row_pinned = pinned(row);
+      int count = 0;
+      double diagonal = 0.0;
+      for (const CellFace& cf : grid.cell_faces(c)) {
+        const FaceId f = cf.face;
+        if (w[f] <= 0.0) continue;
+        const CellId nb = cf.neighbor;
+        if (nb == kNoCell) continue;  // cannot happen: domain-boundary faces are closed
+        const double k = w[f] * grid.face_area(f) / grid.face_cell_distance(f);
+        const Index nb_row = sys.cell_row[nb];
+        if (nb_row >= 0) {
+          diagonal += k;
+          if (!row_pinned && !pinned(nb_row)) entries[count++] = {nb_row, -k};
+        } else {
+          diagonal += k / surface_fraction(liquid_phi[c], liquid_phi[nb], min_surface_fraction);
+        }
+      }
+      if (row_pinned) diagonal = 1.0;
+      entries[count++] = {row, diagonal};
+      return count;
+    }, sys.matrix);
+  };
+
+  // Connected components of the fluid through open faces; note which ones touch air. Almost
+  // every liquid touches air, and then no row is pinned: so the matrix is built assuming that,
+  // beside the labelling (in a team of two, one on each thread: the labelling is a serial
+  // search), and built again with the pins in the rare case that a component is closed.
+  parallel_invoke(
+      [&] {
+        label_components(grid, w, sys);
+        beside(sys);
+      },
+      build_matrix);
+  const std::vector<std::uint8_t>& open = sys.component_touches_air;
+  if (std::all_of(open.begin(), open.end(), [](std::uint8_t a) { return a != 0; })) return sys;
+  std::vector<Index> pins(open.size(), -1);
+  for (Index row = 0; row < n; ++row) {
+    const Index id = sys.row_component[row];
+    if (!open[id] && pins[id] < 0) {
+      pins[id] = row;
       sys.pinned_rows.push_back(row);
     }
-
-  // Rows in increasing cell order.
-  build_csr_parallel(n, [&](Index row, CsrBuilder::RowEntries& entries) {
-    const CellId c = sys.row_cell[row];
-    const bool pinned = pin_of_component[component[row]] == row;
-    int count = 0;
-    double diagonal = 0.0;
-    for (const CellFace& cf : grid.cell_faces(c)) {
-      const FaceId f = cf.face;
-      if (w[f] <= 0.0) continue;
-      const CellId nb = cf.neighbor;
-      if (nb == kNoCell) continue;  // cannot happen: domain-boundary faces are closed
-      const double k = w[f] * grid.face_area(f) / grid.face_cell_distance(f);
-      const Index nb_row = sys.cell_row[nb];
-      if (nb_row >= 0) {
-        diagonal += k;
-        const bool nb_pinned = pin_of_component[component[nb_row]] == nb_row;
-        if (!pinned && !nb_pinned) entries[count++] = {nb_row, -k};
-      } else {
-        diagonal += k / surface_fraction(liquid_phi[c], liquid_phi[nb], min_surface_fraction);
-      }
-    }
-    if (pinned) diagonal = 1.0;
-    entries[count++] = {row, diagonal};
-    return count;
-  }, sys.matrix);
+  }
+  pin_of_component = &pins;
+  build_matrix();
   return sys;
 }
 
@@ -145,7 +179,7 @@ PressureSystem assemble_fluid_laplacian(const Grid& grid, const SolidGeometry& s
                                         const CellField& liquid_phi,
                                         double min_surface_fraction) {
   return with_concrete_grid(grid, [&](const auto& g) {
-    return fluid_laplacian(g, solids, liquid_phi, min_surface_fraction);
+    return fluid_laplacian(g, solids, liquid_phi, min_surface_fraction, [](PressureSystem&) {});
   });
 }
 
@@ -183,20 +217,21 @@ void make_rhs_consistent(PressureSystem& sys) {
 PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& solids,
                                         const CellField& liquid_phi, const FaceField& u,
                                         double dt, const ProjectionParams& params) {
-  PressureSystem sys =
-      assemble_fluid_laplacian(grid, solids, liquid_phi, params.min_surface_fraction);
-  // rhs = -(rho/dt) * fractional-weighted flux out of each cell.
+  // rhs = -(rho/dt) * fractional-weighted flux out of each cell, beside the matrix.
   const double rho_over_dt = params.density / dt;
-  with_concrete_grid(grid, [&](const auto& g) {
-    parallel_for(sys.row_cell.size(), [&](std::size_t row) {
-      double flux = 0.0;
-      for (const CellFace& cf : g.cell_faces(sys.row_cell[row]))
-        flux += face_flux(g, solids, cf, u);
-      sys.rhs[static_cast<Index>(row)] = -rho_over_dt * flux;
-    }, 1024);
-    if (params.face_surface_pressure != nullptr)
-      add_surface_pressure(g, solids, liquid_phi, params.min_surface_fraction,
-                           *params.face_surface_pressure, sys);
+  PressureSystem sys = with_concrete_grid(grid, [&](const auto& g) {
+    return fluid_laplacian(g, solids, liquid_phi, params.min_surface_fraction,
+                           [&](PressureSystem& s) {
+      parallel_for(s.row_cell.size(), [&](std::size_t row) {
+        double flux = 0.0;
+        for (const CellFace& cf : g.cell_faces(s.row_cell[row]))
+          flux += face_flux(g, solids, cf, u);
+        s.rhs[static_cast<Index>(row)] = -rho_over_dt * flux;
+      }, 1024);
+      if (params.face_surface_pressure != nullptr)
+        add_surface_pressure(g, solids, liquid_phi, params.min_surface_fraction,
+                             *params.face_surface_pressure, s);
+    });
   });
   make_rhs_consistent(sys);
   return sys;
