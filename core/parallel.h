@@ -52,10 +52,15 @@ void parallel_for(std::size_t n, Fn&& fn, std::size_t grain = 1024) {
 // on that thread (for pieces that split poorly loop by loop but are independent of each other).
 // Otherwise one after the other, each splitting its own loops over all threads, which more
 // threads use better than two pieces can. The results are the same either way.
+// Whether parallel_invoke called here would run its two pieces side by side.
+inline bool invoke_runs_side_by_side() {
+  const ForkJoinTeam* team = ForkJoinTeam::current();
+  return team != nullptr && team->size() == 2 && !ForkJoinTeam::inside_chunk();
+}
+
 template <class First, class Second>
 void parallel_invoke(First&& first, Second&& second) {
-  const ForkJoinTeam* team = ForkJoinTeam::current();
-  if (team != nullptr && team->size() == 2 && !ForkJoinTeam::inside_chunk()) {
+  if (invoke_runs_side_by_side()) {
     parallel_for(2, [&](std::size_t k) { k == 0 ? first() : second(); }, 1);
   } else {
     first();

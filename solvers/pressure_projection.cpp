@@ -69,9 +69,9 @@ void label_components(const G& grid, const FaceField& w, PressureSystem& sys) {
   }
 }
 
-// The system's rows and matrix (and its components, pinned rows, zero right-hand side);
-// beside(sys) runs after the component labelling, on the labelling's thread (work that needs
-// only the rows: the right-hand side).
+// The system's rows, matrix, components and pinned rows (the right-hand side sized, zero);
+// beside(sys) runs after the component labelling, on the labelling's thread: work that needs
+// only the rows (assemble_pressure_system's right-hand side).
 template <class G, class Beside>
 PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
                                const CellField& liquid_phi, double min_surface_fraction,
@@ -126,24 +126,39 @@ PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
     }, sys.matrix);
   };
 
-  // Connected components of the fluid through open faces; note which ones touch air. Almost
-  // every liquid touches air, and then no row is pinned: so the matrix is built assuming that,
-  // beside the labelling (in a team of two, one on each thread: the labelling is a serial
-  // search), and built again with the pins in the rare case that a component is closed.
-  parallel_invoke(
-      [&] {
-        label_components(grid, w, sys);
-        beside(sys);
-      },
-      build_matrix);
-  const std::vector<std::uint8_t>& open = sys.component_touches_air;
-  if (std::all_of(open.begin(), open.end(), [](std::uint8_t a) { return a != 0; })) return sys;
-  std::vector<Index> pins(open.size(), -1);
-  for (Index row = 0; row < n; ++row) {
-    const Index id = sys.row_component[row];
-    if (!open[id] && pins[id] < 0) {
-      pins[id] = row;
-      sys.pinned_rows.push_back(row);
+  // Connected components of the fluid through open faces; note which ones touch air. Where
+  // the two run side by side (a team of two: the labelling is a serial search), the matrix is
+  // built beside the labelling as if no component were closed (almost every liquid touches
+  // air, and then no row is pinned), and built again with the pins in the rare case that one
+  // is. Otherwise the labelling comes first and the matrix is built once.
+  auto set_pins = [&](std::vector<Index>& pins) {
+    pins.assign(sys.component_touches_air.size(), -1);
+    for (Index row = 0; row < n; ++row) {
+      const Index id = sys.row_component[row];
+      if (!sys.component_touches_air[id] && pins[id] < 0) {
+        pins[id] = row;
+        sys.pinned_rows.push_back(row);
+      }
+    }
+  };
+  std::vector<Index> pins;
+  if (invoke_runs_side_by_side()) {
+    parallel_invoke(
+        [&] {
+          label_components(grid, w, sys);
+          beside(sys);
+        },
+        build_matrix);
+    const std::vector<std::uint8_t>& open = sys.component_touches_air;
+    if (std::all_of(open.begin(), open.end(), [](std::uint8_t a) { return a != 0; })) return sys;
+    set_pins(pins);
+  } else {
+    label_components(grid, w, sys);
+    beside(sys);
+    set_pins(pins);
+    if (sys.pinned_rows.empty()) {
+      build_matrix();
+      return sys;
     }
   }
   pin_of_component = &pins;

@@ -34,8 +34,8 @@ void bin_particles(const Grid& grid, const Particles& particles, ParticleBins& b
 // running at once never write the same value; inside a stripe particles come in bin order.
 // The order in which any grid value receives its contributions is therefore fixed, whatever
 // the thread count. visit(p) is called with the particle index. Only the occupied cells are
-// walked (bucketed by stripe in one pass over bins.occupied, which keeps their row-major
-// order): on the water drop at frame 90, 6,378 of 40,000 cells; a walk that only visits went
+// walked (bucketed by stripe with a counting sort over bins.occupied, which keeps their
+// row-major order): on the water drop at frame 90, 6,378 of 40,000 cells; a walk that only visits went
 // from 125 to 95 us (one thread, the two walks alternated in one process).
 template <class Visit>
 void for_each_particle_in_column_stripes(const MacGrid& grid, const ParticleBins& bins,

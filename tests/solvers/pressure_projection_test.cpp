@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 
+#include "core/fork_join_team.h"
+#include "core/parallel.h"
 #include "core/particle_seeding.h"
 #include "grids/mac_grid.h"
 #include "grids/solid_geometry.h"
@@ -198,6 +201,54 @@ TEST(AssemblePressureSystem, ComponentsAndPinnedRowsMatchABreadthFirstSearch) {
     EXPECT_EQ(sys.pinned_rows, want_pinned);
     if (trial == 19) EXPECT_GT(want_pinned.size(), 3u);  // sealed regions were there to find
   }
+}
+
+// In a team of two the matrix is built beside the component search, as if no component were
+// closed, and built again when one is (pressure_projection.cpp). The system must be the one
+// the plain order builds, bit for bit: random fluid sets with random closed faces, from none
+// (every component touches air) to many sealed regions, the right-hand side from a random
+// velocity field.
+TEST(AssemblePressureSystem, ATeamOfTwoBuildsTheSameSystemBitForBit) {
+  const MacGrid grid(kUnit, 41, 29);
+  std::mt19937 rng(5);
+  int sealed_trials = 0, open_trials = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    SCOPED_TRACE(trial);
+    SolidGeometry solids = build_solid_geometry(grid, {});
+    std::bernoulli_distribution closed(0.04 * trial), fluid(0.8);
+    for (FaceId f = 0; f < grid.num_faces(); ++f)
+      if (closed(rng)) solids.face_fluid_fraction[f] = 0.0;
+    CellField phi(grid.num_cells());
+    for (CellId c = 0; c < grid.num_cells(); ++c) phi[c] = fluid(rng) ? -0.3 : 0.4;
+    const FaceField u = random_face_field(grid, 100 + trial);
+    const ProjectionParams params{.density = kRho};
+    PressureSystem plain;
+    {
+      ThreadLimit limit(1);
+      EXPECT_FALSE(invoke_runs_side_by_side());
+      plain = assemble_pressure_system(grid, solids, phi, u, kDt, params);
+    }
+    ThreadLimit limit(2);
+    const TeamRegion team(2);
+    ASSERT_TRUE(invoke_runs_side_by_side());
+    const PressureSystem pair = assemble_pressure_system(grid, solids, phi, u, kDt, params);
+    ++(plain.pinned_rows.empty() ? open_trials : sealed_trials);
+    EXPECT_EQ(pair.row_cell, plain.row_cell);
+    EXPECT_EQ(pair.row_component, plain.row_component);
+    EXPECT_EQ(pair.component_touches_air, plain.component_touches_air);
+    EXPECT_EQ(pair.pinned_rows, plain.pinned_rows);
+    const SparseMatrix& a = pair.matrix;
+    const SparseMatrix& b = plain.matrix;
+    ASSERT_EQ(a.rows(), b.rows());
+    ASSERT_EQ(a.nonZeros(), b.nonZeros());
+    EXPECT_TRUE(std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.rows() + 1, b.outerIndexPtr()));
+    EXPECT_TRUE(std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr()));
+    EXPECT_EQ(std::memcmp(a.valuePtr(), b.valuePtr(), sizeof(double) * a.nonZeros()), 0);
+    ASSERT_EQ(pair.rhs.size(), plain.rhs.size());
+    EXPECT_EQ(std::memcmp(pair.rhs.data(), plain.rhs.data(), sizeof(double) * pair.rhs.size()), 0);
+  }
+  EXPECT_GE(open_trials, 1);  // both paths were taken
+  EXPECT_GE(sealed_trials, 1);
 }
 
 TEST(ProjectPressure, ClosedBoxFullOfFluidConvergesToAFinitePressure) {
