@@ -976,6 +976,11 @@ std::vector<KeySpec> build_key_specs() {
                [](const SceneConfig& c) {
                  return kSeedingNames[c.particles.pattern == SeedingPattern::kJittered ? 0 : 1];
                }});
+  s.push_back({"particles.sort_by_cell", "true or false", "-",
+               "Reorder the particles by grid cell once a frame (faster transfers; the "
+               "particles' indices, and their order in the particle files, change).",
+               [](const Field& f, SceneConfig& c, ReadState&) { c.sort_particles = read_bool(f); },
+               [](const SceneConfig& c) { return std::string(c.sort_particles ? "true" : "false"); }});
   // threads
   s.push_back({"threads", "integer >= 0", "threads", "Worker threads; 0 = all cores.",
                [](const Field& f, SceneConfig& c, ReadState&) {

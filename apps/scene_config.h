@@ -37,6 +37,7 @@ struct SceneConfig {
   StepParams step;
   TimeParams time;
   SeedingParams particles;
+  bool sort_particles = true;  // particles reordered by cell once a frame (particles.sort_by_cell)
   std::vector<FluidRegion> fluid_regions;
   std::vector<Collider> colliders;  // solids besides the domain walls, static or moving
   WallMaterials walls;              // friction and slip of the domain walls

@@ -13,6 +13,7 @@
 #include "solvers/density_correction.h"
 #include "solvers/finite_check.h"
 #include "solvers/substep.h"
+#include "transfer/particle_bins.h"
 
 namespace tide {
 
@@ -68,6 +69,13 @@ FrameReport Simulation::advance_frame() {
   // The frame's loops go to a spinning team rather than one oneTBB task set per loop: at the
   // seed's sizes a loop is 10-300 us, too short for task hand-offs (core/fork_join_team.h).
   const TeamRegion team;
+  // particles (every array) and bins: sorted by cell, so the frame's transfers stream them
+  // (timed with the transfer to the grid, whose reads it speeds up)
+  if (config_.sort_particles) {
+    Stopwatch clock;
+    sort_particles_by_cell(*grid_, state_.particles, state_.bins);
+    report.stage_ms[static_cast<int>(Stage::kTransferToGrid)] += clock.elapsed_ms();
+  }
   while (state_.time < frame_end * (1.0 - 1e-12)) {
     if (report.substeps >= config_.time.max_substeps)
       throw SimulationError("frame " + std::to_string(frame_) + ": more than time.max_substeps = " +

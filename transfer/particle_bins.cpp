@@ -68,4 +68,22 @@ void bin_particles(const Grid& grid, const Particles& particles, ParticleBins& b
   }
 }
 
+void sort_particles_by_cell(const Grid& grid, Particles& particles, ParticleBins& bins) {
+  bin_particles(grid, particles, bins);
+  const std::size_t n = particles.size();
+  const Index* const order = bins.order.data();
+  particles.for_each_array_in_use([&](auto& array) {
+    auto sorted = array;
+    auto* out = sorted.data();
+    const auto* in = array.data();
+    parallel_for(n, [=](std::size_t k) { out[k] = in[order[k]]; }, 4096);
+    array.swap(sorted);
+  });
+  // The bins of the sorted particles: the same cells and starts, particle k in the k-th slot.
+  std::vector<CellId> cell(n);
+  parallel_for(n, [&](std::size_t k) { cell[k] = bins.particle_cell[order[k]]; }, 4096);
+  bins.particle_cell.swap(cell);
+  for (std::size_t k = 0; k < n; ++k) bins.order[k] = static_cast<Index>(k);
+}
+
 }  // namespace tide

@@ -28,6 +28,14 @@ struct ParticleBins {
 
 void bin_particles(const Grid& grid, const Particles& particles, ParticleBins& bins);
 
+// Reorders every particle array in use by cell (a stable sort: within a cell, by index) and
+// leaves `bins` binning the reordered particles. Run once a frame: the particles then sit in
+// memory in the order the bins walk them, so the scatters and the level set read them as
+// streams rather than scattered through the arrays, and the particles that a thread's chunk of
+// indices holds stay near each other on the grid. The particles' indices change (their files
+// list them in this order).
+void sort_particles_by_cell(const Grid& grid, Particles& particles, ParticleBins& bins);
+
 // Visits every particle once, for scatters that write grid values within one column of the
 // particle's cell: the cells are cut into vertical stripes of at least 2 columns (a width that
 // depends on the grid only), even stripes run in parallel, then odd ones, so two stripes

@@ -417,6 +417,41 @@ TEST(ColumnStripes, VisitEveryParticleOnceInTheFixedStripeRowCellOrder) {
   }
 }
 
+// The once-a-frame sort: every array in use permuted alike, a stable sort by cell, and bins
+// that are exactly what binning the sorted particles gives.
+TEST(SortParticlesByCell, PermutesEveryArrayAlikeStablyByCellAndLeavesValidBins) {
+  const MacGrid grid(Box2(Vec2(0.0, 0.0), Vec2(1.0, 0.5)), 37, 19);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> ux(0.0, 1.0), uy(0.0, 0.5), uv(-1.0, 1.0);
+  for (const bool affine : {false, true}) {
+    Particles q;
+    q.set_affine_enabled(affine);
+    for (int k = 0; k < 2000; ++k) q.push_back(Vec2(ux(rng), uy(rng)), Vec2(uv(rng), uv(rng)));
+    if (affine)
+      for (Mat2& c : q.affine) c << uv(rng), uv(rng), uv(rng), uv(rng);
+    const Particles before = q;
+    ParticleBins want_bins;
+    bin_particles(grid, before, want_bins);
+    ParticleBins bins;
+    sort_particles_by_cell(grid, q, bins);
+    ASSERT_EQ(q.size(), before.size());
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      const Index from = want_bins.order[k];  // a stable sort by cell is the bins' order
+      EXPECT_EQ(q.position[k], before.position[from]) << k;
+      EXPECT_EQ(q.velocity[k], before.velocity[from]) << k;
+      if (affine) EXPECT_EQ(q.affine[k], before.affine[from]) << k;
+    }
+    EXPECT_EQ(q.has_affine(), affine);
+    ParticleBins fresh;
+    bin_particles(grid, q, fresh);
+    EXPECT_EQ(bins.particle_cell, fresh.particle_cell);
+    EXPECT_EQ(bins.cell_start, fresh.cell_start);
+    EXPECT_EQ(bins.order, fresh.order);
+    EXPECT_EQ(bins.occupied, fresh.occupied);
+    for (std::size_t k = 0; k < q.size(); ++k) EXPECT_EQ(bins.order[k], static_cast<Index>(k));
+  }
+}
+
 TEST(BinParticles, NoParticlesGivesEmptyBins) {
   const MacGrid grid(kUnit, 8, 4);
   ParticleBins bins;
