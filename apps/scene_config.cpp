@@ -980,7 +980,9 @@ std::vector<KeySpec> build_key_specs() {
                "Reorder the particles by grid cell once a frame (faster transfers; the "
                "particles' indices, and their order in the particle files, change).",
                [](const Field& f, SceneConfig& c, ReadState&) { c.sort_particles = read_bool(f); },
-               [](const SceneConfig& c) { return std::string(c.sort_particles ? "true" : "false"); }});
+               [](const SceneConfig& c) {
+                 return std::string(c.sort_particles ? "true" : "false");
+               }});
   // threads
   s.push_back({"threads", "integer >= 0", "threads", "Worker threads; 0 = all cores.",
                [](const Field& f, SceneConfig& c, ReadState&) {

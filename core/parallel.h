@@ -47,17 +47,17 @@ void parallel_for(std::size_t n, Fn&& fn, std::size_t grain = 1024) {
                     });
 }
 
-// Runs first() and second(), two pieces of work that share no output. In a team of exactly two
-// threads, side by side: each on its own thread, every parallel loop inside it running inline
-// on that thread (for pieces that split poorly loop by loop but are independent of each other).
-// Otherwise one after the other, each splitting its own loops over all threads, which more
-// threads use better than two pieces can. The results are the same either way.
 // Whether parallel_invoke called here would run its two pieces side by side.
 inline bool invoke_runs_side_by_side() {
   const ForkJoinTeam* team = ForkJoinTeam::current();
   return team != nullptr && team->size() == 2 && !ForkJoinTeam::inside_chunk();
 }
 
+// Runs first() and second(), two pieces of work that share no output. In a team of exactly two
+// threads, side by side: each on its own thread, every parallel loop inside it running inline
+// on that thread (for pieces that split poorly loop by loop but are independent of each other).
+// Otherwise one after the other, each splitting its own loops over all threads, which more
+// threads use better than two pieces can. The results are the same either way.
 template <class First, class Second>
 void parallel_invoke(First&& first, Second&& second) {
   if (invoke_runs_side_by_side()) {

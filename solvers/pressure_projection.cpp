@@ -152,17 +152,15 @@ PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
     const std::vector<std::uint8_t>& open = sys.component_touches_air;
     if (std::all_of(open.begin(), open.end(), [](std::uint8_t a) { return a != 0; })) return sys;
     set_pins(pins);
+    pin_of_component = &pins;
+    build_matrix();  // again, with the pins
   } else {
     label_components(grid, w, sys);
     beside(sys);
     set_pins(pins);
-    if (sys.pinned_rows.empty()) {
-      build_matrix();
-      return sys;
-    }
+    if (!sys.pinned_rows.empty()) pin_of_component = &pins;
+    build_matrix();
   }
-  pin_of_component = &pins;
-  build_matrix();
   return sys;
 }
 

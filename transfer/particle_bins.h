@@ -43,8 +43,8 @@ void sort_particles_by_cell(const Grid& grid, Particles& particles, ParticleBins
 // The order in which any grid value receives its contributions is therefore fixed, whatever
 // the thread count. visit(p) is called with the particle index. Only the occupied cells are
 // walked (bucketed by stripe with a counting sort over bins.occupied, which keeps their
-// row-major order): on the water drop at frame 90, 6,378 of 40,000 cells; a walk that only visits went
-// from 125 to 95 us (one thread, the two walks alternated in one process).
+// row-major order): on the water drop at frame 90, 6,378 of 40,000 cells; a walk that only
+// visits went from 125 to 95 us (one thread, the two walks alternated in one process).
 template <class Visit>
 void for_each_particle_in_column_stripes(const MacGrid& grid, const ParticleBins& bins,
                                          Visit&& visit) {
