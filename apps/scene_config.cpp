@@ -128,17 +128,17 @@ struct Sources {
     return found;
   }
 
+  // Where the value at `path` came from: its --set override, or FILE:LINE:COLUMN.
+  std::string where(const YAML::Mark& mark, const std::string& path) const {
+    if (const std::string* text = override_for(path)) return *text;
+    if (!mark.is_null() && mark.line >= 0)
+      return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+    return file;
+  }
+
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& path,
                          const std::string& message) const {
-    std::string where;
-    if (const std::string* text = override_for(path)) {
-      where = *text;
-    } else if (!mark.is_null() && mark.line >= 0) {
-      where = file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
-    } else {
-      where = file;
-    }
-    throw InputError(where + ": " + (path.empty() ? "" : path + ": ") + message);
+    throw InputError(where(mark, path) + ": " + (path.empty() ? "" : path + ": ") + message);
   }
 };
 
@@ -777,6 +777,7 @@ std::vector<KeySpec> build_key_specs() {
                "Grid type (names from the grid registry).",
                [](const Field& f, SceneConfig& c, ReadState&) {
                  c.grid.type = grid_names()[read_choice(f, grid_names())];
+                 c.grid_type_at = f.sources->where(f.mark(), f.path);
                },
                [](const SceneConfig& c) { return format_string(c.grid.type); }});
   // gravity
@@ -1390,6 +1391,7 @@ SceneConfig parse_scene_config(const std::string& text, const std::filesystem::p
 
   SceneConfig config;
   config.source = file;
+  config.grid_type_at = file.string();
   ReadState state;
   read_section(Field{root, YAML::Mark(), "", &sources}, config, state);
   finish(config, state);

@@ -34,6 +34,9 @@ struct OutputConfig {
 struct SceneConfig {
   std::filesystem::path source;  // the scene file it was read from
   GridConfig grid;
+  // Where domain.grid was given, for errors about the grid type ("FILE:LINE:COLUMN", or
+  // "--set domain.grid=..."); the file alone when the key is absent (the default type).
+  std::string grid_type_at;
   StepParams step;
   TimeParams time;
   SeedingParams particles;

@@ -302,8 +302,8 @@ int cmd_run(Args& args) {
   tide::RunSummary summary;
   try {
     summary = tide::run_scene(config, options, std::cerr);
-  } catch (const tide::NotImplementedError& e) {
-    throw tide::NotImplementedError(*scene + ": " + e.what());
+  } catch (const tide::NotImplementedError& e) {  // the grid type's (the only one a run meets)
+    throw tide::NotImplementedError(config.grid_type_at + ": " + e.what());
   }
   // 128 + SIGINT, the shell's status for Ctrl-C, for SIGTERM as well (issue 6).
   return summary.interrupted != 0 ? 130 : 0;
@@ -425,8 +425,8 @@ int cmd_bench(Args& args) {
       return 0;
     }
     tide::run_bench(config, options, std::cout);
-  } catch (const tide::NotImplementedError& e) {
-    throw tide::NotImplementedError(*scene + ": " + e.what());
+  } catch (const tide::NotImplementedError& e) {  // the grid type's (the only one a run meets)
+    throw tide::NotImplementedError(config.grid_type_at + ": " + e.what());
   }
   return 0;
 }

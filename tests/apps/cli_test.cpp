@@ -385,8 +385,25 @@ TEST_F(CliTest, SetQuadtreeIsNotImplementedYet) {
   const fs::path out = work_ / "quadtree_out";
   const Result r = tide({"run", kDamBreak, "--set", "domain.grid=quadtree", "--set", kSmall,
                          "--frames", "1", "--out", out.string(), "--quiet"});
-  expect_bad_input(r, {"not implemented yet"});
+  // The message points at where the type was chosen: here the override.
+  expect_bad_input(r, {"--set domain.grid=quadtree: domain.grid: quadtree:", "not implemented yet"});
   EXPECT_TRUE(temp_files(out).empty());
+}
+
+TEST_F(CliTest, QuadtreeInASceneFileNamesItsLineAndColumn) {
+  const fs::path file = write("quadtree.yaml",
+                              "domain:\n"
+                              "  size: [1.0, 1.0]\n"
+                              "  resolution: [16, 16]\n"
+                              "  grid: quadtree\n"
+                              "fluid_regions:\n"
+                              "  - box: {min: [0.0, 0.0], max: [0.5, 0.5]}\n");
+  const std::string where = file.string() + ":4:9: domain.grid: quadtree:";
+  const fs::path out = work_ / "quadtree_file_out";
+  expect_bad_input(tide({"run", file.string(), "--frames", "1", "--out", out.string(), "--quiet"}),
+                   {where, "not implemented yet"});
+  expect_bad_input(tide({"bench", file.string(), "--frames", "1", "--threads", "1"}),
+                   {where, "not implemented yet"});
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -178,8 +178,10 @@ void expect_same_config(const SceneConfig& a, const SceneConfig& b) {
 
 TEST_F(SceneConfigTest, EmptyFileKeepsEveryStructDefault) {
   const SceneConfig config = load_scene_config(write(""));
-  expect_same_config(config, SceneConfig{});
+  const SceneConfig defaults;  // named: a SceneConfig{} temporary trips GCC 12's -Wmaybe-uninitialized
+  expect_same_config(config, defaults);
   EXPECT_EQ(config.source, dir_ / "scene.yaml");
+  EXPECT_EQ(config.grid_type_at, (dir_ / "scene.yaml").string());  // the default type: the file
 }
 
 TEST_F(SceneConfigTest, AbsentKeysKeepTheirDefaults) {
@@ -217,6 +219,7 @@ output: { dir: out/every_key, every: 2, particle_format: csv }
   EXPECT_EQ(c.grid.domain.max, Vec2(1.0, 2.0));
   EXPECT_EQ(c.grid.resolution, (std::array<Index, 2>{200, 150}));
   EXPECT_EQ(c.grid.type, "mac");
+  EXPECT_EQ(c.grid_type_at, (dir_ / "scene.yaml").string() + ":1:78");  // where "mac" stands
   EXPECT_EQ(c.step.gravity, Vec2(0.5, -9.8));
   EXPECT_EQ(c.step.density, 1.0);
   EXPECT_EQ(c.step.viscosity, 0.1);
@@ -366,7 +369,8 @@ output: { dir: "out/round trip: #1", every: 3, particle_format: none }
 TEST_F(SceneConfigTest, ResolvedYamlOfDefaultsRoundTripsAndNamesEveryKey) {
   const SceneConfig defaults = load_scene_config(write(""));
   const std::string yaml = resolved_scene_yaml(defaults);
-  expect_same_config(load_scene_config(write(yaml, "resolved.yaml")), SceneConfig{});
+  const SceneConfig struct_defaults;
+  expect_same_config(load_scene_config(write(yaml, "resolved.yaml")), struct_defaults);
   for (const char* key : {"size:",
                           "origin:",
                           "resolution:",
