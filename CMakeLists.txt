@@ -14,7 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TIDE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIDE_LTO "Link-time optimisation in Release (off: faster rebuilds while developing)" ON)
-option(TIDE_FUZZ "Build the libFuzzer targets in fuzz/ (clang only, in a build directory of their own)" OFF)
+option(TIDE_FUZZ "Build the libFuzzer targets in tests/fuzz/ (clang only, in a build directory of their own)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Link-time optimisation in Release: the grid's small accessors (cell_faces, face_cells, ...)
@@ -38,7 +38,7 @@ if(TIDE_FUZZ)
                         "directory with CXX=clang++ (see the README, \"Fuzzing\")")
   endif()
   # Every library gets coverage instrumentation and the sanitizers; only the fuzz targets link
-  # libFuzzer's main (fuzz/CMakeLists.txt).
+  # libFuzzer's main (tests/fuzz/CMakeLists.txt).
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -56,7 +56,7 @@ add_subdirectory(transfer)
 add_subdirectory(solvers)
 add_subdirectory(apps)
 if(TIDE_FUZZ)
-  add_subdirectory(fuzz)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(TIDE_BUILD_TESTS)

@@ -10,11 +10,11 @@ JOBS ?= $(shell nproc)
 # make asan: Debug (assertions on) at -O1, the level AddressSanitizer's documentation advises for
 # usable speed, with ASan and UBSan; the whole default unit suite (-LE slow) runs under them.
 # UBSan stops at its first report (a test fails); the suppression files name third-party code
-# only (tools/sanitizers/README.md). TIDE_SANITIZE=ON also defines TIDE_SANITIZED for the few
+# only (tests/sanitizers/README.md). TIDE_SANITIZE=ON also defines TIDE_SANITIZED for the few
 # tests that take a reduced size there (they assert the same properties).
 SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
-          LSAN_OPTIONS=suppressions=$(CURDIR)/tools/sanitizers/lsan.supp:print_suppressions=0 \
-          UBSAN_OPTIONS=suppressions=$(CURDIR)/tools/sanitizers/ubsan.supp:halt_on_error=1:print_stacktrace=1
+          LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
+          UBSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/ubsan.supp:halt_on_error=1:print_stacktrace=1
 FUZZ_SECONDS ?= 60
 PACKAGES = cmake g++ make pkg-config libeigen3-dev libtbb-dev libsuitesparse-dev \
            libyaml-cpp-dev libgtest-dev libbenchmark-dev \
@@ -23,7 +23,7 @@ PACKAGES = cmake g++ make pkg-config libeigen3-dev libtbb-dev libsuitesparse-dev
 # libpng-dev: rendered frames and plots (required). ffmpeg: `tide run --video` (optional at run
 # time). libglfw3-dev, libimgui-dev, libgl-dev: the `tide view` window (built when present).
 # libgl1-mesa-dri, xvfb, xauth: software OpenGL under a virtual X server for the viewer's test.
-# python3-matplotlib (for /usr/bin/python3): the plots of `tide study` (tools/study_plots.py).
+# python3-matplotlib (for /usr/bin/python3): the plots of `tide study` (apps/study_plots.py).
 
 .PHONY: deps build run test test-slow asan fuzz fuzz-build fuzz-scene fuzz-checkpoint
 
@@ -69,10 +69,10 @@ fuzz-build: deps
 	  -DTIDE_FUZZ=ON -DTIDE_BUILD_TESTS=OFF -DTIDE_VIEWER=OFF -DTIDE_LTO=OFF
 	cmake --build $(FUZZ_BUILD) -j$(JOBS)
 
-# The seed corpus is real checkpoints of every scene in configs/ (fuzz/make_checkpoint_corpus.sh);
+# The seed corpus is real checkpoints of every scene in configs/ (tests/fuzz/make_checkpoint_corpus.sh);
 # new inputs go to $(FUZZ_BUILD)/corpus/checkpoint, crashes to $(FUZZ_BUILD)/crashes/.
 fuzz-checkpoint: fuzz-build
-	fuzz/make_checkpoint_corpus.sh $(FUZZ_BUILD)/bin/tide $(FUZZ_BUILD)/corpus/checkpoint_seed
+	tests/fuzz/make_checkpoint_corpus.sh $(FUZZ_BUILD)/bin/tide $(FUZZ_BUILD)/corpus/checkpoint_seed
 	mkdir -p $(FUZZ_BUILD)/corpus/checkpoint $(FUZZ_BUILD)/crashes
 	$(FUZZ_BUILD)/fuzz/checkpoint_fuzzer -max_total_time=$(FUZZ_SECONDS) \
 	  -artifact_prefix=$(FUZZ_BUILD)/crashes/checkpoint- \
@@ -84,6 +84,6 @@ fuzz-checkpoint: fuzz-build
 fuzz-scene: fuzz-build
 	mkdir -p $(FUZZ_BUILD)/corpus/scene
 	$(FUZZ_BUILD)/fuzz/scene_fuzzer -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=4096 \
-	  -dict=fuzz/scene.dict $(FUZZ_BUILD)/corpus/scene configs
+	  -dict=tests/fuzz/scene.dict $(FUZZ_BUILD)/corpus/scene configs
 
 fuzz: fuzz-scene fuzz-checkpoint

@@ -409,7 +409,7 @@ void run_study(const StudyOptions& options, std::ostream& log) {
     write_markdown(out / "study.md", cases, rows, options.quick);
   }
   if (options.python.empty()) return;
-  const std::string script = options.source_dir + "/tools/study_plots.py";
+  const std::string script = options.source_dir + "/apps/study_plots.py";
   if (!std::filesystem::exists(script)) {
     log << "study: no plotting script at " << script << " (run from the repository root or pass "
            "--source DIR); study.csv and study.md are written\n";

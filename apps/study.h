@@ -7,7 +7,7 @@
 //                   pressure iterations, the headline error and every error measure;
 //   DIR/study.md    the same as tables per case, the Pareto-optimal runs and fitted orders;
 //   DIR/series/run_N.csv  the curves of run N (name,x,y), e.g. the surge front against time;
-//   DIR/*.png       plots by tools/study_plots.py (matplotlib, via /usr/bin/python3): error
+//   DIR/*.png       plots by apps/study_plots.py (matplotlib, via /usr/bin/python3): error
 //                   against wall time per case with the Pareto front, and convergence plots.
 // Wall times come from one process on a shared machine: compare within one study.
 
@@ -21,8 +21,8 @@ struct StudyOptions {
   std::vector<std::string> cases;  // empty: all (study_case_names())
   bool quick = false;              // fewer and smaller runs: a few minutes on 2 cores
   std::string out_dir = "out/study";
-  std::string source_dir = ".";    // where configs/, tests/data/ and tools/ are
-  std::string python = "/usr/bin/python3";  // runs tools/study_plots.py; "" skips the plots
+  std::string source_dir = ".";    // where configs/, tests/data/ and apps/study_plots.py are
+  std::string python = "/usr/bin/python3";  // runs apps/study_plots.py; "" skips the plots
 };
 
 std::vector<std::string> study_case_names();

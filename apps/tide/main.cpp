@@ -127,7 +127,7 @@ surface and with a solid, volume over the seed's scenes), each at a baseline and
 setting swept at a time (resolution, transfer, pressure solver, tolerance, CFL, threads,
 seeding), and writes DIR/study.csv, DIR/study.md, DIR/series/run_N.csv and PNG plots (error
 against wall time with the Pareto front per case, convergence with fitted orders) drawn by
-tools/study_plots.py with matplotlib.
+apps/study_plots.py with matplotlib.
 
 options:
   --cases LIST            comma-separated, some of: martin_moyce, resting_pool, taylor_green,
@@ -135,7 +135,7 @@ options:
                           poisson_solid, volume (default: all)
   --quick                 fewer and smaller runs (a few minutes on 2 cores)
   --out DIR               output directory (default out/study)
-  --source DIR            where configs/, tests/data/ and tools/ are (default: the working
+  --source DIR            where configs/, tests/data/ and apps/study_plots.py are (default: the working
                           directory)
   --python PATH           the Python with matplotlib (default /usr/bin/python3); "" skips
                           the plots

@@ -7,7 +7,7 @@
 //
 // The 200 x 200, 5-revolution comparison is the `slow` test. With the environment variable
 // TIDE_TRANSFER_STUDY_CSV set, either test also writes every frame of its three runs there
-// (what docs/make_transfer_figure.sh plots for the README).
+// (what apps/docs/make_transfer_figure.sh plots for the README).
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Plots of `tide study` (apps/study.cpp), which runs this script as
-    /usr/bin/python3 tools/study_plots.py DIR
+    /usr/bin/python3 apps/study_plots.py DIR
 It reads DIR/study.csv and DIR/series/run_N.csv and writes into DIR:
   study.png                    error against wall time of every case (one panel each, log-log),
                                the Pareto front (runs no other run beats in both) as a line

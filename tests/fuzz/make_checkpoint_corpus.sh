@@ -2,9 +2,9 @@
 # Seed corpus for fuzz/checkpoint_fuzzer: real checkpoints of every scene in configs/, written by
 # a short run of each at 16 x 16 cells (the fuzzer's own scene is configs/dam_break.yaml at that
 # size), after frames 1 and 2.
-#   usage: fuzz/make_checkpoint_corpus.sh TIDE_BINARY CORPUS_DIR
+#   usage: tests/fuzz/make_checkpoint_corpus.sh TIDE_BINARY CORPUS_DIR
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 tide=$1
 corpus=$2
 work=$(mktemp -d)

@@ -6,7 +6,7 @@ Output: a PNG with the kinetic energy and the angular momentum relative to their
 revolutions, and on stdout a Markdown table of both ratios after each revolution (each quarter of one in a
 run shorter than two).
 
-Usage: /usr/bin/python3 docs/plot_transfer_comparison.py IN.csv OUT.png
+Usage: /usr/bin/python3 apps/docs/plot_transfer_comparison.py IN.csv OUT.png
 """
 import csv
 import sys

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Regenerates the README's pictures of the solids-and-sources scenes in docs/img/: six frames of
+# Regenerates the README's pictures of the solids-and-sources scenes in apps/docs/img/: six frames of
 # each (t = 0, 1, 2 / 3, 4, 5 s), coloured by speed. Needs a build (build/bin/tide) and ffmpeg,
 # which tiles the frames and reduces them to a 128-colour palette to keep the files small.
 # Square scenes tile 3 x 2; the long channel and wave tank tile 2 x 3.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 tide=build/bin/tide
 work=${TMPDIR:-/tmp}/tide_source_figures
 for scene in ${SCENES:-channel_cylinder jet_fill paddle_tank wave_maker water_wheel}; do
@@ -20,6 +20,6 @@ for scene in ${SCENES:-channel_cylinder jet_fill paddle_tank wave_maker water_wh
   for t in 0 1 2 3 4 5; do inputs+=(-i "$work/$scene/frames/$(printf %05d $((t * fps))).png"); done
   ffmpeg -nostdin -loglevel error -y "${inputs[@]}" -filter_complex \
     "$layout,split[a][b];[a]palettegen=max_colors=128[p];[b][p]paletteuse=dither=none" \
-    "docs/img/$scene.png"
+    "apps/docs/img/$scene.png"
 done
-ls -l docs/img
+ls -l apps/docs/img
