@@ -15,6 +15,6 @@ else
   filter='RotatingContainerSlow.*' name=transfer_comparison
 fi
 cmake --build build --target tide_scene_tests
-TIDE_TRANSFER_STUDY_CSV="$PWD/docs/img/$name.csv" build/tests/tide_scene_tests \
+TIDE_TRANSFER_STUDY_CSV="$PWD/apps/docs/img/$name.csv" build/tests/tide_scene_tests \
   --gtest_filter="$filter" || echo "(the test's assertions failed; plotting anyway)"
 /usr/bin/python3 apps/docs/plot_transfer_comparison.py "apps/docs/img/$name.csv" "apps/docs/img/$name.png"
