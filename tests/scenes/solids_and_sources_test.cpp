@@ -202,22 +202,28 @@ TEST(SourcesAndMovingSolids, BitwiseIdenticalAtOneAndTwoThreads) {
 namespace tide {
 namespace {
 
-// Steady state of the channel: over 6 .. 8 s the drain removes liquid at the inflow's rate
-// (within 2%): what the source adds flows the length of the channel and leaves.
+// Steady state of the channel: over 8 .. 12 s the drain removes liquid at the inflow's rate
+// (within 2%): what the source adds flows the length of the channel and leaves. The scene's own
+// 8 s are extended to 12. Over 6 .. 8 s (the window until the eleventh session) the channel is
+// still filling: the outflow there averaged 0.1982 m^2/s over particles.seed 1-6 (0.1952 for
+// seed 1 since the once-a-frame particle sort changed the run in its last bits, 2.4% low),
+// against 0.1998-0.2019 over 8 .. 12 s.
 TEST(ChannelInflow, SlowOnceSteadyTheDrainRemovesLiquidAtTheInflowRate) {
   ThreadLimit threads(2);
-  Simulation sim(testing::bundled_scene("channel_cylinder"));
+  Simulation sim(testing::bundled_scene("channel_cylinder", {"time.frames=360"}));
   const double rate = sim.config().step.sources.sources.at(0).rate;
-  double emitted_6 = 0.0, drained_6 = 0.0;
-  for (int f = 0; f < 240; ++f) {
+  const double fps = sim.config().time.fps;
+  double emitted_8 = 0.0, drained_8 = 0.0;
+  for (int f = 0; f < sim.config().time.frames; ++f) {
     sim.advance_frame();
-    if (sim.frame() == 180) {
-      emitted_6 = sim.state().sources.emitted_volume[0];
-      drained_6 = sim.state().sources.drained_volume[0];
+    if (sim.frame() == static_cast<int>(8 * fps)) {
+      emitted_8 = sim.state().sources.emitted_volume[0];
+      drained_8 = sim.state().sources.drained_volume[0];
     }
   }
-  const double inflow = (sim.state().sources.emitted_volume[0] - emitted_6) / 2.0;
-  const double outflow = (sim.state().sources.drained_volume[0] - drained_6) / 2.0;
+  const double inflow = (sim.state().sources.emitted_volume[0] - emitted_8) / 4.0;
+  const double outflow = (sim.state().sources.drained_volume[0] - drained_8) / 4.0;
+  RecordProperty("outflow_m2_per_s", std::to_string(outflow));
   EXPECT_NEAR(inflow, rate, 0.02 * rate);
   EXPECT_NEAR(outflow, rate, 0.02 * rate);
 }
