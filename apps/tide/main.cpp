@@ -135,8 +135,8 @@ options:
                           poisson_solid, volume (default: all)
   --quick                 fewer and smaller runs (a few minutes on 2 cores)
   --out DIR               output directory (default out/study)
-  --source DIR            where configs/, tests/data/ and apps/study_plots.py are (default: the working
-                          directory)
+  --source DIR            where configs/, tests/data/ and apps/study_plots.py are
+                          (default: the working directory)
   --python PATH           the Python with matplotlib (default /usr/bin/python3); "" skips
                           the plots
 )";

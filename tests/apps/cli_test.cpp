@@ -386,7 +386,8 @@ TEST_F(CliTest, SetQuadtreeIsNotImplementedYet) {
   const Result r = tide({"run", kDamBreak, "--set", "domain.grid=quadtree", "--set", kSmall,
                          "--frames", "1", "--out", out.string(), "--quiet"});
   // The message points at where the type was chosen: here the override.
-  expect_bad_input(r, {"--set domain.grid=quadtree: domain.grid: quadtree:", "not implemented yet"});
+  expect_bad_input(r,
+                   {"--set domain.grid=quadtree: domain.grid: quadtree:", "not implemented yet"});
   EXPECT_TRUE(temp_files(out).empty());
 }
 

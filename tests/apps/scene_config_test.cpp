@@ -178,7 +178,8 @@ void expect_same_config(const SceneConfig& a, const SceneConfig& b) {
 
 TEST_F(SceneConfigTest, EmptyFileKeepsEveryStructDefault) {
   const SceneConfig config = load_scene_config(write(""));
-  const SceneConfig defaults;  // named: a SceneConfig{} temporary trips GCC 12's -Wmaybe-uninitialized
+  // Named: a SceneConfig{} temporary trips GCC 12's -Wmaybe-uninitialized.
+  const SceneConfig defaults;
   expect_same_config(config, defaults);
   EXPECT_EQ(config.source, dir_ / "scene.yaml");
   EXPECT_EQ(config.grid_type_at, (dir_ / "scene.yaml").string());  // the default type: the file

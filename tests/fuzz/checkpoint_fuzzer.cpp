@@ -20,7 +20,8 @@
 
 namespace {
 
-// The scene the seed corpus's dam-break checkpoints were written for (tests/fuzz/make_checkpoint_corpus.sh).
+// The scene the seed corpus's dam-break checkpoints were written for
+// (tests/fuzz/make_checkpoint_corpus.sh).
 const tide::Simulation& simulation() {
   static const std::unique_ptr<tide::Simulation> sim = std::make_unique<tide::Simulation>(
       tide::load_scene_config(std::string(TIDE_SOURCE_DIR) + "/configs/dam_break.yaml",
