@@ -515,6 +515,7 @@ struct ReadState {
   std::optional<Vec2> origin, size;
   std::optional<Field> origin_field, size_field;
   std::optional<Field> transfer, flip_ratio;
+  std::array<std::optional<Field>, 4> wall_slip;  // boundary.<wall>.slip, in WallMaterials order
   std::vector<Field> region_fields;    // fluid_regions[i], parallel to config.fluid_regions
   std::vector<Field> collider_fields;  // colliders[i], parallel to config.colliders
   ShapeBudget shape_budget;            // shared by fluid_regions and colliders
@@ -537,7 +538,9 @@ const std::vector<std::string> kRenderNames{"none", "png"};
 const std::vector<std::string> kColourFieldNames{"speed", "pressure", "vorticity"};
 bool positive(double v) { return v > 0.0; }
 bool non_negative(double v) { return v >= 0.0; }
-const std::vector<std::string> kSlipNames{"free", "no"};
+// SlipCondition order; colliders take the first two (the law of the wall is for domain walls).
+const std::vector<std::string> kSlipNames{"free", "no", "wall_law"};
+const std::vector<std::string> kColliderSlipNames{"free", "no"};
 const std::vector<std::string> kWallNames{"left", "right", "bottom", "top"};  // WallMaterials order
 
 std::optional<double> read_friction(const Field& f) {
@@ -577,9 +580,13 @@ Collider read_collider_entry(const Field& f, ShapeBudget& budget) {
               "either a path or velocity/angular_velocity, not both");
   }
   if (x.count("friction")) c.material.friction = read_friction(x.at("friction"));
-  if (x.count("slip"))
-    c.material.slip =
-        read_choice(x.at("slip"), kSlipNames) == 0 ? SlipCondition::kFree : SlipCondition::kNo;
+  if (x.count("slip")) {
+    const Field& sf = x.at("slip");
+    if (sf.node.IsScalar() && sf.node.Scalar() == kSlipNames[2])
+      sf.fail("wall_law on a collider (the law of the wall needs a wall's distance and direction)",
+              "free or no; wall_law is for the domain walls, boundary.<wall>.slip");
+    c.material.slip = static_cast<SlipCondition>(read_choice(sf, kColliderSlipNames));
+  }
   return c;
 }
 
@@ -599,7 +606,7 @@ std::string collider_yaml(const Collider& c) {
   }
   entry += ", rotation_center: " + format_vec2(m.rotation_center);
   entry += ", friction: " + (c.material.friction ? format_double(*c.material.friction) : "~");
-  entry += ", slip: " + kSlipNames[c.material.slip == SlipCondition::kFree ? 0 : 1];
+  entry += ", slip: " + kSlipNames[static_cast<std::size_t>(c.material.slip)];
   return entry + "}";
 }
 
@@ -926,17 +933,17 @@ std::vector<KeySpec> build_key_specs() {
                    return m ? format_double(*m) : std::string("~");
                  }});
     s.push_back({"boundary." + wall + ".slip", "one of: " + join(kSlipNames), "-",
-                 "free: the friction law; no: no-slip (the tangential velocity is removed) at "
-                 "the " + wall + " wall.",
-                 [w](const Field& f, SceneConfig& c, ReadState&) {
+                 "free: the friction law; no: no-slip (the tangential velocity is removed); "
+                 "wall_law: the wall stress of Spalding's law of the wall for a smooth wall "
+                 "(needs fluid.viscosity > 0) at the " + wall + " wall.",
+                 [w](const Field& f, SceneConfig& c, ReadState& state) {
                    c.walls[static_cast<std::size_t>(w)].slip =
-                       read_choice(f, kSlipNames) == 0 ? SlipCondition::kFree : SlipCondition::kNo;
+                       static_cast<SlipCondition>(read_choice(f, kSlipNames));
+                   state.wall_slip[static_cast<std::size_t>(w)] = f;
                  },
                  [w](const SceneConfig& c) {
-                   return kSlipNames[c.walls[static_cast<std::size_t>(w)].slip ==
-                                             SlipCondition::kFree
-                                         ? 0
-                                         : 1];
+                   return kSlipNames[static_cast<std::size_t>(
+                       c.walls[static_cast<std::size_t>(w)].slip)];
                  }});
   }
   // particles
@@ -1255,6 +1262,13 @@ void finish(SceneConfig& config, const ReadState& state) {
     config.step.flip_ratio = 0.0;
   }
 
+  // The law of the wall reads the fluid's kinematic viscosity.
+  for (std::size_t w = 0; w < 4; ++w)
+    if (config.walls[w].slip == SlipCondition::kWallLaw && !(config.step.viscosity > 0.0))
+      state.wall_slip[w]->fail("wall_law with fluid.viscosity 0 (the law of the wall needs the "
+                               "fluid's viscosity)",
+                               "fluid.viscosity > 0 (water: 1.0e-3 Pa s) with wall_law, or "
+                               "slip free or no");
   const Box2& d = config.grid.domain;
   // A bounded shape entirely outside the domain does nothing: a mistake in its numbers.
   // (Unbounded, inverted shapes always reach the domain.)

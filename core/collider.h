@@ -22,6 +22,8 @@ namespace tide {
 enum class SlipCondition {
   kFree,  // the friction law of the seed's Eq. (10) with the surface's friction coefficient
   kNo,    // no-slip: the tangential velocity relative to the solid is removed
+  kWallLaw,  // domain walls only: the wall stress of Spalding's law of the wall
+             // (solvers/wall_law.h) instead of the friction law
 };
 
 struct BoundaryMaterial {

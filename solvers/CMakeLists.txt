@@ -14,6 +14,7 @@ add_library(tide_solvers
   body_force.cpp
   viscosity.cpp
   solid_boundary.cpp
+  wall_law.cpp
   pressure_projection.cpp
   surface_curvature.cpp
   extrapolation.cpp

@@ -15,6 +15,7 @@
 #include "solvers/substep.h"
 #include "solvers/surface_curvature.h"
 #include "solvers/viscosity.h"
+#include "solvers/wall_law.h"
 #include "transfer/advect_particles.h"
 #include "transfer/faces_to_particles.h"
 #include "transfer/particles_to_faces.h"
@@ -107,10 +108,13 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
   lap(Stage::kViscosity);
   if (p.viscosity > 0.0) check_faces(Stage::kViscosity, "face_velocity", s.face_velocity);
 
-  // face_velocity: friction of the seed's Eq. (10) near walls and colliders
+  // face_velocity: friction of the seed's Eq. (10) near walls and colliders; the wall stress of
+  // the law of the wall beside walls that use it (reads liquid_phi)
   apply_friction(grid, solids, p.friction, s.face_velocity);
+  const bool wall_law =
+      apply_wall_law(grid, solids, p.viscosity / p.density, dt, s.liquid_phi, s.face_velocity);
   lap(Stage::kBoundary);
-  if (p.friction > 0.0) check_faces(Stage::kBoundary, "face_velocity", s.face_velocity);
+  if (p.friction > 0.0 || wall_law) check_faces(Stage::kBoundary, "face_velocity", s.face_velocity);
 
   // face_velocity_unprojected <- face_velocity (only in a reflecting half step)
   if (reflect) s.face_velocity_unprojected = s.face_velocity;

@@ -20,7 +20,8 @@ void apply_friction(const Grid& grid, const SolidGeometry& solids, double fricti
                                      static_cast<int>(solids.materials.size()));
   for (int k = 0; k < surfaces && !any; ++k) {
     const BoundaryMaterial m = solids.material(k);
-    any = m.slip == SlipCondition::kNo || m.friction.value_or(friction) > 0.0;
+    any = m.slip == SlipCondition::kNo ||
+          (m.slip == SlipCondition::kFree && m.friction.value_or(friction) > 0.0);
   }
   if (!any) return;
   std::vector<double> updated(near.size());
@@ -28,7 +29,8 @@ void apply_friction(const Grid& grid, const SolidGeometry& solids, double fricti
     const FaceId f = near[k].face;
     const BoundaryMaterial m = solids.material(near[k].surface);
     const double lambda = m.friction.value_or(friction);
-    if (m.slip == SlipCondition::kFree && !(lambda > 0.0)) {
+    // Wall-law walls get their stress from apply_wall_law (solvers/wall_law.h) instead.
+    if (m.slip == SlipCondition::kWallLaw || (m.slip == SlipCondition::kFree && !(lambda > 0.0))) {
       updated[k] = u[f];
       return;
     }

@@ -14,7 +14,8 @@
 // relative to the solid whatever the normal velocity (no-slip). A moving solid's velocity u_s
 // is subtracted first: the law acts on u - u_s, then u_s is added back, so a no-slip surface
 // drags the fluid to its own tangential velocity. A face whose surface has friction 0 and free
-// slip is left exactly as it is.
+// slip is left exactly as it is, and so is a face of a wall whose slip is wall_law (its stress
+// comes from apply_wall_law, solvers/wall_law.h).
 //
 // After extrapolation, constrain_solid_faces sets the faces closed by solids: the domain-wall
 // faces to 0 (the wall's normal velocity) and collider-interior faces to the tangential part of

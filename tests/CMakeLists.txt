@@ -41,6 +41,7 @@ tide_test_executable(tide_solvers_tests
   solvers/surface_curvature_test.cpp
   solvers/viscosity_test.cpp
   solvers/solid_boundary_test.cpp
+  solvers/wall_law_test.cpp
   solvers/extrapolation_test.cpp
   solvers/liquid_level_set_test.cpp
   solvers/finite_check_test.cpp

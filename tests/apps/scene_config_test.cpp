@@ -316,7 +316,7 @@ solver:
   pressure: { linear_solver: iccg, tolerance: 1.0e-9, max_iterations: 4321, on_nonconvergence: fail, min_surface_fraction: 0.001 }
   viscosity: { tolerance: 3e-7, max_iterations: 12 }
   extrapolation: { layers: 4 }
-boundary: { friction: .inf, left: { friction: 0.75 }, top: { slip: no } }
+boundary: { friction: .inf, left: { friction: 0.75 }, top: { slip: no }, bottom: { slip: wall_law } }
 particles: { per_cell: 16, seed: 123456789012, seeding: lattice, max_count: 12345 }
 threads: 2
 fluid_regions:
@@ -353,6 +353,7 @@ output: { dir: "out/round trip: #1", every: 3, particle_format: none }
   EXPECT_EQ(first.colliders[4].motion.angular_velocity, 1.5);
   EXPECT_EQ(first.colliders[5].motion.path.size(), 3u);
   EXPECT_EQ(first.colliders[5].material.slip, SlipCondition::kNo);
+  EXPECT_EQ(first.walls[kWallBottom].slip, SlipCondition::kWallLaw);
   EXPECT_EQ(first.step.sources.sources.size(), 2u);
   EXPECT_TRUE(first.step.sources.sources[1].keep_full);
   EXPECT_EQ(first.step.sources.drains.size(), 1u);
@@ -602,6 +603,10 @@ TEST_F(SceneConfigTest, BadShapes) {
                2, "colliders[0].path[1][0]", "strictly increasing");
   expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, slip: partial}\n", 2,
                "colliders[0].slip", "expected one of: free, no");
+  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, slip: wall_law}\n", 2,
+               "colliders[0].slip", "wall_law is for the domain walls");
+  expect_error("fluid: {viscosity: 0}\nboundary:\n  bottom: {slip: wall_law}\n", 3,
+               "boundary.bottom.slip", "expected fluid.viscosity > 0");
   expect_error("sources:\n  - {circle: {center: [1, 1], radius: 0.5}, velocity: [1, 0]}\n", 2,
                "sources[0]", "rate: r [m^2/s] or keep_full: true");
   expect_error("sources:\n  - {box: {min: [0, 0], max: [1, 1]}, invert: true, rate: 1}\n", 2,
