@@ -138,10 +138,13 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
     sweep(c.plan, "cfl", base, q ? std::vector<double>{1, 3} : std::vector<double>{0.5, 1, 2, 3, 5}, cfl);
     sweep(c.plan, "threads", base, std::vector<int>{1, 2}, threads);
     plan_one(c.plan, "reflection", reflecting(base));
-    // The experiment's floor is no-slip and the liquid is water (mu = 1e-3 Pa s): the floor's
-    // boundary layer against the surge's thin tip (README, Martin & Moyce notes).
+    // The scene's walls give the law of the wall's stress; against them, inviscid free-slip
+    // walls and the laminar no-slip floor (README, Martin & Moyce notes).
+    CaseSettings free_slip = base;
+    free_slip.extra_overrides = validation::martin_moyce_free_slip_walls();
+    sweep(c.plan, "free_slip_walls", free_slip, q ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 128}, res);
     CaseSettings no_slip = base;
-    no_slip.extra_overrides = validation::martin_moyce_floor_model();
+    no_slip.extra_overrides = validation::martin_moyce_no_slip_floor();
     sweep(c.plan, "no_slip_floor", no_slip, q ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 128}, res);
     // The scene's water has surface tension (0.0728 N/m); without it, for what it changes.
     CaseSettings no_sigma = base;

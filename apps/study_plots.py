@@ -26,7 +26,7 @@ import numpy as np  # noqa: E402
 SWEEP_MARKERS = {"resolution": "o", "resolution_pic": "o", "transfer": "s", "solver": "^",
                  "tolerance": "v", "cfl": "D", "threads": "P", "solver_tolerance": "^", "resolution_clamp": "*",
                  "reflection": "X", "resolution_reflection": "h", "cfl_reflection": "d",
-                 "transfer_reflection": "p", "no_slip_floor": "<"}
+                 "transfer_reflection": "p", "no_slip_floor": "<", "free_slip_walls": ">"}
 
 
 def read_rows(directory):
@@ -55,6 +55,8 @@ def run_label(r):
         return "cfl %g +refl" % r["cfl"]
     if sweep == "no_slip_floor":
         return "%d no-slip floor" % r["resolution"]
+    if sweep == "free_slip_walls":
+        return "%d free-slip walls" % r["resolution"]
     if sweep == "solver":
         return r["pressure_solver"]
     if sweep == "tolerance":
@@ -191,10 +193,12 @@ def main(directory):
         fig.savefig(os.path.join(directory, "convergence.png"), dpi=110)
         plt.close(fig)
 
-    # Martin & Moyce curves of the resolution sweeps: free-slip (solid) and the no-slip floor
-    # with water's viscosity (dashed).
-    mm = sorted([r for r in rows if r["case"] == "martin_moyce" and r["sweep"] in ("resolution", "no_slip_floor")],
-                key=lambda r: (r["sweep"] != "resolution", r["resolution"]))
+    # Martin & Moyce curves of the resolution sweeps: the case's law-of-the-wall walls (solid),
+    # inviscid free-slip walls (dashed) and the laminar no-slip floor (dash-dotted).
+    wall_models = {"resolution": ("-", ", law of the wall"), "free_slip_walls": ("--", ", free-slip walls"),
+                   "no_slip_floor": ("-.", ", no-slip floor")}
+    mm = sorted([r for r in rows if r["case"] == "martin_moyce" and r["sweep"] in wall_models],
+                key=lambda r: (list(wall_models).index(r["sweep"]), r["resolution"]))
     if mm:
         fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2))
         data = None
@@ -203,11 +207,11 @@ def main(directory):
             if not s:
                 continue
             data = s
-            free = r["sweep"] == "resolution"
-            style = "-" if free else "--"
-            name = "Tide, %d cells per a%s" % (r["resolution"], "" if free else ", no-slip floor, water")
-            a1.plot(s["Z"][0], s["Z"][1], style, label=name)
-            a2.plot(s["H"][0], s["H"][1], style, label=name)
+            style, model = wall_models[r["sweep"]]
+            name = "Tide, %d cells per a%s" % (r["resolution"], model)
+            colour = "C%d" % (int(round(math.log2(r["resolution"]))) % 10)  # one per resolution
+            a1.plot(s["Z"][0], s["Z"][1], style, color=colour, label=name)
+            a2.plot(s["H"][0], s["H"][1], style, color=colour, label=name)
         if data:
             a1.plot(data["Z_exp"][0], data["Z_exp"][1], "kx", label="Martin & Moyce 1952")
             a2.plot(data["H_exp"][0], data["H_exp"][1], "kx", label="Martin & Moyce 1952")

@@ -129,7 +129,11 @@ double martin_moyce_time_shift() {
   return 0.1;
 }
 
-std::vector<std::string> martin_moyce_floor_model() {
+std::vector<std::string> martin_moyce_free_slip_walls() {
+  return {"fluid.viscosity=0", "boundary.bottom.slip=free"};
+}
+
+std::vector<std::string> martin_moyce_no_slip_floor() {
   return {"fluid.viscosity=1e-3", "boundary.bottom.slip=no"};
 }
 

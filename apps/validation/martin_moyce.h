@@ -56,17 +56,18 @@ MartinMoyceErrors martin_moyce_errors(const MartinMoyceData& data, const std::ve
 // The documented shift: the gate opening time (see the source).
 double martin_moyce_time_shift();
 
-// The experiment's floor as a model (scene overrides for CaseSettings::extra_overrides): water's
-// viscosity (mu = 1e-3 Pa s) and a no-slip floor (boundary.bottom.slip: no, the tangential
-// velocity removed on the faces next to the floor, half a cell from it). Why the floor: the
-// surge's tip is a few mm thick, the floor's laminar boundary layer sqrt(nu t) = 0.48 mm at
-// T = 3 (t = 0.23 s); the back wall's layer is under 1% of the column's width. Measured (README,
-// "Validation"): front error 12.7% behind at 32 cells per a, 6.3% behind at 48, 3.3% behind at
-// 64, 1.7% ahead at 96, 4.3% at 128, 8.8% at 256. It passes between 48 and 256 only while the
-// removed half cell is as thick as the boundary layer; resolved (256: 4 cells across it) the
-// front moves on toward the free-slip answer, so the laminar no-slip floor does not explain the
-// experiment's slower front. Kept for the study's `no_slip_floor` sweep, not as the case.
-std::vector<std::string> martin_moyce_floor_model();
+// The walls. The scene's floor gives the stress of Spalding's law of the wall (slip: wall_law,
+// solvers/wall_law.h) with water's viscosity: the surge's tip is a few mm thick, the floor's
+// boundary layer under a millimetre, unresolved by the CI grid's 1.8-mm cells. Two other wall
+// models, as scene overrides for the study's sweeps (CaseSettings::extra_overrides):
+// - martin_moyce_free_slip_walls(): inviscid, free-slip walls (fluid.viscosity 0): the case until
+//   the twelfth session; its front runs ahead of the experiment (README, "Validation");
+// - martin_moyce_no_slip_floor(): the resolved laminar floor: a no-slip floor (the tangential
+//   velocity removed on the faces half a cell from it) and free-slip side walls, with water's
+//   viscosity. It brakes too much while that half cell is thicker than the boundary layer, and
+//   once the layer is resolved the front moves on toward the free-slip answer.
+std::vector<std::string> martin_moyce_free_slip_walls();
+std::vector<std::string> martin_moyce_no_slip_floor();
 
 // Runs the scene with `settings`; resolution = cells per a (default 32: 256 x 64).
 // Measures: front_error, height_error, ritter_margin, best_shift (the shift in [0, 0.2] that
