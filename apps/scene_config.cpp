@@ -1262,13 +1262,25 @@ void finish(SceneConfig& config, const ReadState& state) {
     config.step.flip_ratio = 0.0;
   }
 
-  // The law of the wall reads the fluid's kinematic viscosity.
-  for (std::size_t w = 0; w < 4; ++w)
-    if (config.walls[w].slip == SlipCondition::kWallLaw && !(config.step.viscosity > 0.0))
-      state.wall_slip[w]->fail("wall_law with fluid.viscosity 0 (the law of the wall needs the "
-                               "fluid's viscosity)",
-                               "fluid.viscosity > 0 (water: 1.0e-3 Pa s) with wall_law, or "
-                               "slip free or no");
+  // The law of the wall reads the fluid's kinematic viscosity and replaces the friction law on
+  // its wall; with boundary.friction .inf the viscosity solve makes every wall no-slip, which
+  // would count the wall's stress twice.
+  for (std::size_t w = 0; w < 4; ++w) {
+    if (config.walls[w].slip != SlipCondition::kWallLaw) continue;
+    const Field& at = *state.wall_slip[w];
+    if (!(config.step.viscosity > 0.0))
+      at.fail("wall_law with fluid.viscosity 0 (the law of the wall needs the fluid's viscosity)",
+              "fluid.viscosity > 0 (water: 1.0e-3 Pa s) with wall_law, or slip free or no");
+    if (config.walls[w].friction)
+      at.fail("wall_law with boundary." + kWallNames[w] + ".friction " +
+                  format_double(*config.walls[w].friction) +
+                  " (the law of the wall replaces the friction law on its wall)",
+              "no friction on a wall_law wall, or slip free");
+    if (std::isinf(config.step.friction))
+      at.fail("wall_law with boundary.friction .inf (every wall is then no-slip in the viscosity "
+              "solve, which would count this wall's stress twice)",
+              "a finite boundary.friction with wall_law");
+  }
   const Box2& d = config.grid.domain;
   // A bounded shape entirely outside the domain does nothing: a mistake in its numbers.
   // (Unbounded, inverted shapes always reach the domain.)

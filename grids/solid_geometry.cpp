@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/parallel.h"
 
@@ -183,6 +184,10 @@ SolidGeometry build_solid_geometry(const Grid& grid, const std::vector<Collider>
     custom_material = custom_material || m.friction || m.slip != SlipCondition::kFree;
   s.materials.assign(walls.begin(), walls.end());
   for (const Collider& c : colliders) {
+    // The law of the wall measures the distance to a domain wall (solvers/wall_law.h); the
+    // scene loader rejects it on colliders, and so does this.
+    if (c.material.slip == SlipCondition::kWallLaw)
+      throw std::invalid_argument("build_solid_geometry: slip wall_law is for domain walls only");
     s.colliders.push_back(collider_shape_at(c, time));
     s.materials.push_back(c.material);
     custom_material = custom_material || c.material.friction || c.material.slip != SlipCondition::kFree;

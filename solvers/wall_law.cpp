@@ -9,13 +9,17 @@
 namespace tide {
 
 double spalding_u_plus(double re_y) {
+  if (std::isnan(re_y)) return re_y;  // passed on, for the stage's finite check to report
   if (!(re_y > 0.0)) return 0.0;
   const double c = std::exp(-kWallLawKappa * kWallLawB);
-  // g(u+) = u+ f(u+) - re_y with f(u+) = y+ of [S61]; f >= u+, so u+ f >= u+^2 and the root
-  // lies at or below sqrt(re_y). g is increasing and convex for u+ > 0: Newton's iterates from
-  // the right decrease monotonically to the root. 200 also lies above it for any re_y < 1e37
-  // (e^(0.41 * 200) keeps clear of overflow).
-  double up = std::min(std::sqrt(re_y), 200.0);
+  const double k4 = std::pow(kWallLawKappa, 4);
+  // g(u+) = u+ f(u+) - re_y with f(u+) = y+ of [S61]. f >= u+ and f >= c (kappa u+)^4 / 24, so
+  // the root lies at or below sqrt(re_y) and (24 re_y / (c kappa^4))^(1/5) (the second is the
+  // tighter in the log region, where Newton's steps are short). g is increasing and convex for
+  // u+ > 0, so Newton's iterates from the right decrease monotonically to the root. The cap of
+  // 200 keeps e^(kappa u+) far from overflow; it lies above the root for re_y below 9.7e36
+  // (beyond, the first step overshoots to the right and the iterates then decrease as before).
+  double up = std::min({std::sqrt(re_y), std::pow(24.0 * re_y / (c * k4), 0.2), 200.0});
   for (int it = 0; it < 100; ++it) {
     const double k = kWallLawKappa * up;
     const double f = up + c * (std::expm1(k) - k - k * k / 2.0 - k * k * k / 6.0);

@@ -2,9 +2,8 @@
 // Wall-law boundary stage: the shear stress of a smooth wall's boundary layer on the first row
 // of tangential faces beside a domain wall whose slip is `wall_law` (core/collider.h).
 //
-// A face half a cell from the wall does not resolve the boundary layer under it (the Martin &
-// Moyce surge's is under a millimetre, the CI grid's cells 1.8 mm). A wall function supplies the
-// stress the layer would exert instead: with the face's tangential speed |u| at distance y from
+// A face half a cell from the wall does not resolve a boundary layer thinner than the cell. A
+// wall function supplies the stress the layer would exert instead: with the face's tangential speed |u| at distance y from
 // the wall and the kinematic viscosity nu, the friction velocity u_tau solves Spalding's (1961)
 // law of the wall, one formula for the viscous sublayer, the buffer layer and the log region:
 //   y+ = u+ + e^(-kappa B) [ e^(kappa u+) - 1 - kappa u+ - (kappa u+)^2 / 2 - (kappa u+)^3 / 6 ]
@@ -17,6 +16,14 @@
 // so the face slows, never reverses, at any dt. Only faces with liquid on at least one side
 // (liquid_phi < 0) are touched; the normal velocity is left to the projection, and the faces of
 // other walls, colliders and walls of other slip conditions are left exactly as they are.
+// The law replaces the friction law on its wall (boundary.friction does not act there).
+//
+// What it assumes: an equilibrium turbulent boundary layer beside a smooth wall, with the first
+// face in the log region (y+ above about 30; nearer the wall the formula is still continuous,
+// but the flow above the face has no resolved layer, so the stress for the face's speed is
+// overestimated). It does not model the layer above the first face (no turbulent viscosity).
+// The first row is found by distance (< min_cell_size): on a graded grid (the quadtree) whose
+// cells at the wall are larger, it would need each face's own spacing.
 // [S61] D. B. Spalding, "A single formula for the law of the wall", J. Appl. Mech. 28 (1961)
 // 455-458.
 
@@ -28,8 +35,8 @@ namespace tide {
 inline constexpr double kWallLawKappa = 0.41;  // von Karman constant
 inline constexpr double kWallLawB = 5.2;       // log-law intercept of a smooth wall
 
-// u+ = |u| / u_tau of Spalding's law at Reynolds number re_y = y |u| / nu >= 0 (0 at 0). Newton's
-// method on u+ f(u+) = re_y from the laminar value sqrt(re_y), an upper bound of the root.
+// u+ = |u| / u_tau of Spalding's law at Reynolds number re_y = y |u| / nu >= 0 (0 at 0, NaN at
+// NaN). Newton's method on u+ f(u+) = re_y from an upper bound of the root (the source).
 double spalding_u_plus(double re_y);
 
 // The friction velocity u_tau [m/s] of a tangential speed `speed` [m/s] at distance y [m] > 0

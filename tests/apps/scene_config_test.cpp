@@ -316,7 +316,7 @@ solver:
   pressure: { linear_solver: iccg, tolerance: 1.0e-9, max_iterations: 4321, on_nonconvergence: fail, min_surface_fraction: 0.001 }
   viscosity: { tolerance: 3e-7, max_iterations: 12 }
   extrapolation: { layers: 4 }
-boundary: { friction: .inf, left: { friction: 0.75 }, top: { slip: no }, bottom: { slip: wall_law } }
+boundary: { friction: 1.5, left: { friction: 0.75 }, top: { slip: no }, bottom: { slip: wall_law } }
 particles: { per_cell: 16, seed: 123456789012, seeding: lattice, max_count: 12345 }
 threads: 2
 fluid_regions:
@@ -607,6 +607,10 @@ TEST_F(SceneConfigTest, BadShapes) {
                "colliders[0].slip", "wall_law is for the domain walls");
   expect_error("fluid: {viscosity: 0}\nboundary:\n  bottom: {slip: wall_law}\n", 3,
                "boundary.bottom.slip", "expected fluid.viscosity > 0");
+  expect_error("fluid: {viscosity: 1e-3}\nboundary:\n  bottom: {slip: wall_law, friction: 0.5}\n",
+               3, "boundary.bottom.slip", "the law of the wall replaces the friction law");
+  expect_error("fluid: {viscosity: 1e-3}\nboundary:\n  friction: .inf\n  top: {slip: wall_law}\n",
+               4, "boundary.top.slip", "expected a finite boundary.friction with wall_law");
   expect_error("sources:\n  - {circle: {center: [1, 1], radius: 0.5}, velocity: [1, 0]}\n", 2,
                "sources[0]", "rate: r [m^2/s] or keep_full: true");
   expect_error("sources:\n  - {box: {min: [0, 0], max: [1, 1]}, invert: true, rate: 1}\n", 2,

@@ -1,11 +1,12 @@
 // The wall-law boundary stage (solvers/wall_law.h): Spalding's law of the wall and the stress it
 // puts on the first row of tangential faces.
 //
-// Known answers: Spalding's formula gives y+ from u+ in closed form, so a u+ turned into a
-// Reynolds number re_y = u+ y+ must come back; below y+ of about 1 the law is the viscous
-// sublayer's u+ = y+ (u+ = sqrt(re_y)); above y+ of a few hundred, the log law
-// u+ = ln(y+) / kappa + B. The stage's stress summed over the floor is u_tau^2 per unit length
-// (rho = 1 in the face's update), to first order in dt.
+// Known answers: values of Spalding's formula with kappa = 0.41, B = 5.2 computed apart from the
+// code (u+ = 10 at y+ = 14.1923; y+ = 1000 at u+ = 22.0447); its limits, the viscous sublayer's
+// u+ = y+ and the log law u+ = ln(y+) / kappa + B; a u+ turned into re_y = u+ y+ by the formula
+// coming back. The stage in the laminar limit must give the no-slip wall's viscous term of the
+// implicit viscosity solve (solvers/viscosity.h: 2 dt nu / h^2 on the diagonal), which checks
+// the face's distance and control volume independently of the stage's own formula.
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@
 
 #include "grids/mac_grid.h"
 #include "grids/solid_geometry.h"
+#include "solvers/viscosity.h"
 #include "solvers/wall_law.h"
 
 namespace tide {
@@ -24,6 +26,15 @@ namespace {
 double spalding_y_plus(double up) {
   const double k = kWallLawKappa * up;
   return up + std::exp(-kWallLawKappa * kWallLawB) * (std::expm1(k) - k - k * k / 2 - k * k * k / 6);
+}
+
+TEST(SpaldingLaw, MatchesValuesComputedApartWithTheStandardConstants) {
+  EXPECT_EQ(kWallLawKappa, 0.41);
+  EXPECT_EQ(kWallLawB, 5.2);
+  EXPECT_NEAR(spalding_y_plus(10.0), 14.192322, 1e-6);
+  EXPECT_NEAR(spalding_y_plus(20.0), 435.839045, 1e-6);
+  EXPECT_NEAR(spalding_u_plus(10.0 * 14.192322), 10.0, 1e-6);  // re_y = u+ y+
+  EXPECT_NEAR(spalding_u_plus(22.044730 * 1000.0), 22.044730, 1e-6);
 }
 
 TEST(SpaldingLaw, RecoversUPlusFromItsOwnReynoldsNumber) {
@@ -38,11 +49,15 @@ TEST(SpaldingLaw, IsTheViscousSublayerNearTheWallAndTheLogLawFarFromIt) {
   for (double re_y : {1e-6, 1e-4, 1e-2}) {  // y+ = u+ <= 0.1
     EXPECT_NEAR(spalding_u_plus(re_y), std::sqrt(re_y), 1e-6 * std::sqrt(re_y)) << re_y;
   }
+  // The log law: within 0.3% of u+ at y+ = 300 and 1000, within 0.02% from 1e4 on (what is
+  // left there is the formula's -u+ and polynomial terms against e^(kappa u+)).
   for (double y_plus : {300.0, 1e3, 1e4, 1e5}) {
     const double log_law = std::log(y_plus) / kWallLawKappa + kWallLawB;
     const double up = spalding_u_plus(log_law * y_plus);  // re_y = u+ y+, approximately
     const double y_plus_back = log_law * y_plus / up;
-    EXPECT_NEAR(up, std::log(y_plus_back) / kWallLawKappa + kWallLawB, 0.01 * up) << y_plus;
+    EXPECT_NEAR(up, std::log(y_plus_back) / kWallLawKappa + kWallLawB,
+                (y_plus < 1e4 ? 3e-3 : 2e-4) * up)
+        << y_plus;
   }
 }
 
@@ -57,8 +72,10 @@ TEST(SpaldingLaw, FrictionVelocityGrowsWithSpeedAndIsZeroAtRest) {
   }
   EXPECT_EQ(wall_friction_velocity(0.0, 1e-3, 1e-6), 0.0);
   EXPECT_EQ(wall_friction_velocity(-1.0, 1e-3, 1e-6), wall_friction_velocity(1.0, 1e-3, 1e-6));
-  // A huge Reynolds number stays finite (the Newton start is capped).
+  // A huge Reynolds number stays finite (the Newton start is capped); NaN is passed on.
   EXPECT_TRUE(std::isfinite(wall_friction_velocity(1e6, 1.0, 1e-9)));
+  EXPECT_TRUE(std::isfinite(spalding_u_plus(1e38)));
+  EXPECT_TRUE(std::isnan(spalding_u_plus(std::numeric_limits<double>::quiet_NaN())));
 }
 
 // An 8 x 8 grid over [0, 1]^2, the floor with the law of the wall, the other walls free-slip;
@@ -103,23 +120,34 @@ TEST(ApplyWallLaw, SlowsTheWetFirstRowAboveTheFloorByItsImplicitStressAndNothing
   EXPECT_EQ(slowed, 6);  // i = 1 .. 7 but 6
 }
 
-TEST(ApplyWallLaw, TheFloorsDragIsTheWallStressToFirstOrderInDt) {
-  // Summed over the floor's wet faces, the momentum removed per unit time, (u - u_new) h 2y / dt
-  // (rho = 1), is the wall stress u_tau^2 times the wetted length, up to O(dt).
-  for (double dt : {1e-3, 1e-5}) {
-    FloorCase c;
-    const FaceField before = c.u;
-    apply_wall_law(c.grid, c.solids, 1e-3, dt, c.liquid_phi, c.u);
-    const double h = 1.0 / 8.0, y = h / 2.0;
-    double drag = 0.0, length = 0.0;
-    for (FaceId f = 0; f < c.grid.num_faces(); ++f) {
-      if (!c.wet_floor_face(f)) continue;
-      drag += (before[f] - c.u[f]) * h * 2.0 * y / dt;
-      length += h;
-    }
-    const double u_tau = wall_friction_velocity(1.0, y, 1e-3);
-    EXPECT_NEAR(drag, u_tau * u_tau * length, 20.0 * dt * u_tau * u_tau * length) << dt;
+TEST(ApplyWallLaw, InTheLaminarLimitIsTheNoSlipWallTermOfTheViscositySolve) {
+  // A speed so small that y+ << 1: u+ = y+, tau = mu u / y, and the stage's factor
+  // 1 + dt u_tau^2 / (u 2y) = 1 + dt nu / (2 y^2). The viscosity system's diagonal at a floor
+  // face gains 2 c = 2 dt nu / h^2 when the walls are no-slip (ghost -u half a spacing below).
+  FloorCase c;
+  const double nu = 1e-3, dt = 0.01, speed = 1e-7;  // re_y = (1/16) 1e-7 / 1e-3 = 6e-6
+  const ViscosityParams free{.viscosity = nu * 1000.0, .density = 1000.0, .no_slip_walls = false};
+  ViscosityParams no_slip = free;
+  no_slip.no_slip_walls = true;
+  const SolidGeometry plain = build_solid_geometry(c.grid, std::vector<Collider>{}, WallMaterials{}, 0.0);
+  const CellField all_liquid = CellField::Constant(c.grid.num_cells(), -0.1);
+  const FaceField u0 = FaceField::Constant(c.grid.num_faces(), speed);
+  const ViscositySystem a = assemble_viscosity_system(c.grid, plain, all_liquid, u0, dt, free);
+  const ViscositySystem b = assemble_viscosity_system(c.grid, plain, all_liquid, u0, dt, no_slip);
+  ASSERT_EQ(a.row_face, b.row_face);
+  FaceField u = u0;
+  apply_wall_law(c.grid, c.solids, nu, dt, all_liquid, u);
+  int compared = 0;
+  for (std::size_t row = 0; row < a.row_face.size(); ++row) {
+    const FaceId f = a.row_face[row];
+    const auto [i, j] = c.grid.face_ij(f);
+    if (c.grid.face_axis(f) != Axis::kX || j != 0) continue;  // the floor's x-faces (all wet here)
+    const auto r = static_cast<Eigen::Index>(row);
+    const double wall_term = b.matrix.coeff(r, r) - a.matrix.coeff(r, r);
+    EXPECT_NEAR(u0[f] / u[f] - 1.0, wall_term, 1e-5 * wall_term) << f;
+    ++compared;
   }
+  EXPECT_EQ(compared, 7);  // the floor's x-faces i = 1 .. 7
 }
 
 TEST(ApplyWallLaw, NeverReversesTheFlowAndLeavesOtherSlipConditionsAlone) {
@@ -142,21 +170,32 @@ TEST(ApplyWallLaw, NeverReversesTheFlowAndLeavesOtherSlipConditionsAlone) {
 }
 
 TEST(ApplyWallLaw, ActsOnTheTangentialFacesOfEachWallThatUsesIt) {
-  // The left wall with the law: its first column of y-faces (i = 0) slows, at distance h/2 from
-  // x = 0; the floor (free-slip here) is left alone.
+  // One wall at a time with the law: its first row of tangential faces slows, at h/2 from it
+  // (x-faces in row 0 / 7 for the floor / ceiling, y-faces in column 0 / 7 for the left / right
+  // wall); every other face, the other walls' included, keeps its value.
   const MacGrid g(Box2{Vec2(0.0, 0.0), Vec2(1.0, 1.0)}, 8, 8);
-  WallMaterials walls;
-  walls[kWallLeft].slip = SlipCondition::kWallLaw;
-  const SolidGeometry solids = build_solid_geometry(g, std::vector<Collider>{}, walls, 0.0);
   const CellField phi = CellField::Constant(g.num_cells(), -0.1);
-  FaceField u = FaceField::Constant(g.num_faces(), 2.0);
-  apply_wall_law(g, solids, 1e-3, 0.01, phi, u);
-  const double u_tau = wall_friction_velocity(2.0, 1.0 / 16.0, 1e-3);
-  for (FaceId f = 0; f < g.num_faces(); ++f) {
-    const auto [i, j] = g.face_ij(f);
-    const bool first_column = g.face_axis(f) == Axis::kY && i == 0 && j > 0 && j < 8;
-    EXPECT_DOUBLE_EQ(u[f], first_column ? 2.0 / (1.0 + 0.01 * u_tau * u_tau / (2.0 / 8.0)) : 2.0)
-        << f;
+  const double factor = 1.0 + 0.01 * std::pow(wall_friction_velocity(2.0, 1.0 / 16.0, 1e-3), 2) /
+                                  (2.0 / 8.0);
+  for (int wall : {kWallLeft, kWallRight, kWallBottom, kWallTop}) {
+    WallMaterials walls;
+    walls[static_cast<std::size_t>(wall)].slip = SlipCondition::kWallLaw;
+    const SolidGeometry solids = build_solid_geometry(g, std::vector<Collider>{}, walls, 0.0);
+    FaceField u = FaceField::Constant(g.num_faces(), 2.0);
+    apply_wall_law(g, solids, 1e-3, 0.01, phi, u);
+    int slowed = 0;
+    for (FaceId f = 0; f < g.num_faces(); ++f) {
+      const auto [i, j] = g.face_ij(f);
+      const bool x_face = g.face_axis(f) == Axis::kX;
+      const bool first_row =
+          wall == kWallBottom   ? x_face && j == 0 && i > 0 && i < 8
+          : wall == kWallTop    ? x_face && j == 7 && i > 0 && i < 8
+          : wall == kWallLeft   ? !x_face && i == 0 && j > 0 && j < 8
+                                : !x_face && i == 7 && j > 0 && j < 8;
+      EXPECT_DOUBLE_EQ(u[f], first_row ? 2.0 / factor : 2.0) << "wall " << wall << " face " << f;
+      slowed += first_row;
+    }
+    EXPECT_EQ(slowed, 7) << wall;
   }
 }
 

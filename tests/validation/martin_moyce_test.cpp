@@ -85,12 +85,15 @@ TEST(MartinMoyce, ColumnHeightWithinTenPercentOfTheExperimentAndFrontBehindRitte
 }
 
 // The number: the front within 10% of the experiment for T in [1, 3]. Inviscid with
-// free-slip walls the scene missed it (12.6% with water's surface tension, 16.9% without, and no
-// better with refinement: its front ran at about 1.8 sqrt(g a) from T = 2 on, the experiment's
-// at 1.4); the resolved laminar no-slip floor did not explain it either (README, "Validation").
+// free-slip walls the scene missed it (12.6% with water's surface tension, 16.9% without, and
+// barely better with refinement, 11.5% at 256 cells per a: its front ran at about 1.8 sqrt(g a)
+// from T = 2 on, the experiment's at 1.4); the resolved laminar no-slip floor did not explain it
+// either (README, "Validation").
 // The scene's floor now gives the stress of Spalding's law of the wall (solvers/wall_law.h,
-// standard constants): measured 8.2% at 32 cells per a (8.1-8.2% over particles.seed 1-6); 9.0%,
-// 8.4%, 9.1%, 9.3% at 16, 64, 128, 256 cells per a.
+// standard constants), a model of a turbulent floor layer: measured 8.2% at 32 cells per a
+// (8.1-8.2% over particles.seed 1-6); 9.0%, 8.4%, 9.1%, 9.3% at 16, 64, 128, 256. A hypothesis
+// that brings the front within 10%, not a match: the front still runs at 1.66-1.70 sqrt(g a)
+// against 1.38, and this model was tried after the others missed (README, "Validation").
 TEST(MartinMoyce, FrontWithinTenPercentOfTheExperimentForTBetweenOneAndThree) {
   const CaseRun& run = ci_run();
   RecordProperty("front_error", std::to_string(run.measure("front_error")));
@@ -98,12 +101,12 @@ TEST(MartinMoyce, FrontWithinTenPercentOfTheExperimentForTBetweenOneAndThree) {
   EXPECT_LE(run.measure("front_error"), 0.10);
 }
 
-// What the wall law does: the same run with free-slip walls and no viscosity (the case until the
-// twelfth session) keeps its front more than 10% ahead, so the law's stress, not another change,
-// brings the front within 10%.
-TEST(MartinMoyce, WithoutTheWallLawTheFrontRunsMoreThanTenPercentAhead) {
+// What the wall law does: the same scene with a free-slip floor instead (water's viscosity
+// kept, so only the floor's law differs) keeps its front more than 10% from the experiment and
+// at least 2 points further than with the law. Measured: 12.5%.
+TEST(MartinMoyce, WithAFreeSlipFloorTheFrontErrorExceedsTenPercent) {
   CaseSettings settings = testing::ci_settings(32);
-  settings.extra_overrides = martin_moyce_free_slip_walls();
+  settings.extra_overrides = {"boundary.bottom.slip=free"};
   const CaseRun run = run_martin_moyce(testing::source_dir(), settings);
   RecordProperty("front_error", std::to_string(run.measure("front_error")));
   EXPECT_GT(run.measure("front_error"), 0.10);
