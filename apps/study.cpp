@@ -138,11 +138,11 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
     sweep(c.plan, "cfl", base, q ? std::vector<double>{1, 3} : std::vector<double>{0.5, 1, 2, 3, 5}, cfl);
     sweep(c.plan, "threads", base, std::vector<int>{1, 2}, threads);
     plan_one(c.plan, "reflection", reflecting(base));
-    // The scene's walls give the law of the wall's stress; against them, inviscid free-slip
-    // walls and the laminar no-slip floor (README, Martin & Moyce notes).
-    CaseSettings free_slip = base;
-    free_slip.extra_overrides = validation::martin_moyce_free_slip_walls();
-    sweep(c.plan, "free_slip_walls", free_slip, q ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 128}, res);
+    // Two models of the experiment's floor beside the free-slip case: the laminar no-slip floor
+    // and the law of the wall, each with water's viscosity (README, Martin & Moyce notes).
+    CaseSettings wall_law = base;
+    wall_law.extra_overrides = validation::martin_moyce_wall_law_floor();
+    sweep(c.plan, "wall_law_floor", wall_law, q ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 128}, res);
     CaseSettings no_slip = base;
     no_slip.extra_overrides = validation::martin_moyce_no_slip_floor();
     sweep(c.plan, "no_slip_floor", no_slip, q ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 128}, res);

@@ -129,12 +129,12 @@ double martin_moyce_time_shift() {
   return 0.1;
 }
 
-std::vector<std::string> martin_moyce_free_slip_walls() {
-  return {"fluid.viscosity=0", "boundary.bottom.slip=free"};
-}
-
 std::vector<std::string> martin_moyce_no_slip_floor() {
   return {"fluid.viscosity=1e-3", "boundary.bottom.slip=no"};
+}
+
+std::vector<std::string> martin_moyce_wall_law_floor() {
+  return {"fluid.viscosity=1e-3", "boundary.bottom.slip=wall_law"};
 }
 
 CaseRun run_martin_moyce(const std::string& source_dir, const CaseSettings& settings) {

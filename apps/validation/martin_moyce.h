@@ -56,18 +56,22 @@ MartinMoyceErrors martin_moyce_errors(const MartinMoyceData& data, const std::ve
 // The documented shift: the gate opening time (see the source).
 double martin_moyce_time_shift();
 
-// The walls. The scene's floor gives the stress of Spalding's law of the wall (slip: wall_law,
-// solvers/wall_law.h) with water's viscosity: the surge's tip is a few mm thick, the floor's
-// boundary layer under a millimetre, unresolved by the CI grid's 1.8-mm cells. Two other wall
-// models, as scene overrides for the study's sweeps (CaseSettings::extra_overrides):
-// - martin_moyce_free_slip_walls(): inviscid, free-slip walls (fluid.viscosity 0): the case until
-//   the twelfth session; its front runs ahead of the experiment (README, "Validation");
-// - martin_moyce_no_slip_floor(): the resolved laminar floor: a no-slip floor (the tangential
-//   velocity removed on the faces half a cell from it) and free-slip side walls, with water's
-//   viscosity. It brakes too much while that half cell is thicker than the boundary layer, and
-//   once the layer is resolved the front moves on toward the free-slip answer.
-std::vector<std::string> martin_moyce_free_slip_walls();
+// Floor models (scene overrides for CaseSettings::extra_overrides; the study's sweeps). The
+// case's scene is inviscid with free-slip walls, and its front runs ahead of the experiment
+// (README, "Validation"). Why the floor: the surge's tip is a few mm thick, the floor's boundary
+// layer sqrt(nu t) = 0.48 mm at T = 3 (t = 0.23 s); the back wall's layer is under 1% of the
+// column's width.
+// - martin_moyce_no_slip_floor(): the resolved laminar floor, water's viscosity and a no-slip
+//   floor (the tangential velocity removed on the faces half a cell from it). It brakes too
+//   much while that half cell is thicker than the boundary layer; once the layer is resolved
+//   the front moves on toward the free-slip answer.
+// - martin_moyce_wall_law_floor(): water's viscosity and the stress of Spalding's law of the wall
+//   on the floor (slip: wall_law, solvers/wall_law.h), a model of a turbulent floor layer: front
+//   8.2% at 32 cells per a. Not the case: it was tried after the other models had missed this
+//   target, and on a second column that was not used to choose it (n^2 = 2) it did not do what
+//   was set beforehand as the test of the hypothesis (README).
 std::vector<std::string> martin_moyce_no_slip_floor();
+std::vector<std::string> martin_moyce_wall_law_floor();
 
 // Runs the scene with `settings`; resolution = cells per a (default 32: 256 x 64).
 // Measures: front_error, height_error, ritter_margin, best_shift (the shift in [0, 0.2] that

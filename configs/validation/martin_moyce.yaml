@@ -3,20 +3,16 @@
 # 20 / sqrt(a/g) = 262.0); 70 frames reach T = 3.5. Resolution 256 x 64 is 32 cells per a (the
 # CI resolution). Reference data: tests/data/martin_moyce_1952_square.csv.
 # Water's surface tension, 0.0728 N/m (20 C): the surge's tip is a few mm thick, near the
-# capillary length sqrt(sigma / (rho g)) = 2.7 mm (README, Validation). Water's viscosity,
-# 1.0e-3 Pa s: in the bulk it does little (the Reynolds number a sqrt(g a) / nu is 4e4), but the
-# floor's boundary layer, under a millimetre thick and not resolved by the 1.8-mm cells, brakes
-# the surge's thin tip: the floor gives the stress of Spalding's law of the wall for a smooth
-# wall (slip: wall_law, solvers/wall_law.h), standard constants, nothing fitted. The back wall's
-# layer is under 1% of the column's width, and the liquid reaches no other wall by T = 3.5.
+# capillary length sqrt(sigma / (rho g)) = 2.7 mm (README, Validation). Viscosity stays 0: the
+# bulk Reynolds number is 4e4; the floor models (the laminar no-slip floor, the law of the wall)
+# are the study's sweeps (apps/validation/martin_moyce.h), not the case.
 domain:
   size: [0.4572, 0.1143]
   resolution: [256, 64]
   grid: mac
 gravity: [0.0, -9.81]
-fluid: {density: 1000.0, viscosity: 1.0e-3, surface_tension: 0.0728}
+fluid: {density: 1000.0, viscosity: 0.0, surface_tension: 0.0728}
 time: {fps: 262.0, frames: 70, cfl: 1.0}
-boundary: {bottom: {slip: wall_law}}
 solver:
   pressure: {linear_solver: mic0, tolerance: 1.0e-6, max_iterations: 2000}
 particles: {per_cell: 4, seed: 1, seeding: jittered}

@@ -102,7 +102,7 @@ struct FloorCase {
   }
 };
 
-TEST(ApplyWallLaw, SlowsTheWetFirstRowAboveTheFloorByItsImplicitStressAndNothingElse) {
+TEST(ApplyWallLaw, BrakesTheWetFirstRowAboveTheFloorByItsImplicitStressAndNothingElse) {
   FloorCase c;
   const double nu = 1e-3, dt = 0.01, y = 1.0 / 16.0;
   const FaceField before = c.u;

@@ -84,33 +84,35 @@ TEST(MartinMoyce, ColumnHeightWithinTenPercentOfTheExperimentAndFrontBehindRitte
   EXPECT_LE(run.measure("ritter_margin"), 0.0);
 }
 
-// The number: the front within 10% of the experiment for T in [1, 3]. Inviscid with
-// free-slip walls the scene missed it (12.6% with water's surface tension, 16.9% without, and
-// barely better with refinement, 11.5% at 256 cells per a: its front ran at about 1.8 sqrt(g a)
-// from T = 2 on, the experiment's at 1.4); the resolved laminar no-slip floor did not explain it
-// either (README, "Validation").
-// The scene's floor now gives the stress of Spalding's law of the wall (solvers/wall_law.h,
-// standard constants), a model of a turbulent floor layer: measured 8.2% at 32 cells per a
-// (8.1-8.2% over particles.seed 1-6); 9.0%, 8.4%, 9.1%, 9.3% at 16, 64, 128, 256. A hypothesis
-// that brings the front within 10%, not a match: the front still runs at 1.66-1.70 sqrt(g a)
-// against 1.38, and this model was tried after the others missed (README, "Validation").
-TEST(MartinMoyce, FrontWithinTenPercentOfTheExperimentForTBetweenOneAndThree) {
+// The number: the front within 10% of the experiment for T in [1, 3]. The free-slip,
+// inviscid scene without surface tension missed it at the CI resolution (16.9% at the 0.1 shift,
+// 12.3% at the largest allowed shift 0.2; README "Validation"): from T = 2 on its front ran at
+// about 1.9 sqrt(g a), near Ritter's 2, the experiment's at 1.4, and it did not improve with
+// resolution (18.0% at 64 cells per a, 18.1% at 128) or a stricter front (14.0% counting only
+// columns with a cell's depth of liquid). Water's surface tension (the scene's sigma = 0.0728 N/m,
+// solvers/surface_curvature.h) brakes the thin tip: 12.6% at 32 cells per a, 11.9% at 64, 11.6%
+// at 128, 11.5% at 256 (at 32 with the largest shift, 0.2: 8.3%), the front at about 1.8
+// sqrt(g a). Two floor models were tried (martin_moyce.h): the laminar no-slip floor does not
+// converge to the experiment; the law of the wall gives 8.2% but was chosen after the others
+// missed, and failed the check set for it beforehand on a second column (README). It stays
+// here, failing.
+TEST(MartinMoyceSlow, FrontWithinTenPercentOfTheExperimentForTBetweenOneAndThree) {
   const CaseRun& run = ci_run();
   RecordProperty("front_error", std::to_string(run.measure("front_error")));
   RecordProperty("front_error_best_shift", std::to_string(run.measure("front_error_best_shift")));
   EXPECT_LE(run.measure("front_error"), 0.10);
 }
 
-// What the wall law does: the same scene with a free-slip floor instead (water's viscosity
-// kept, so only the floor's law differs) keeps its front more than 10% from the experiment and
-// at least 2 points further than with the law. Measured: 12.5%.
-TEST(MartinMoyce, WithAFreeSlipFloorTheFrontErrorExceedsTenPercent) {
+// The floor's law of the wall (a study sweep, not the case) slows the front: measured 8.2%
+// against the case's 12.6% at 32 cells per a (8.1-8.2% over particles.seed 1-6; 9.0%, 8.4%,
+// 9.1%, 9.3% at 16, 64, 128, 256 cells per a).
+TEST(MartinMoyce, TheFloorsLawOfTheWallSlowsTheFront) {
   CaseSettings settings = testing::ci_settings(32);
-  settings.extra_overrides = {"boundary.bottom.slip=free"};
+  settings.extra_overrides = martin_moyce_wall_law_floor();
   const CaseRun run = run_martin_moyce(testing::source_dir(), settings);
   RecordProperty("front_error", std::to_string(run.measure("front_error")));
-  EXPECT_GT(run.measure("front_error"), 0.10);
-  EXPECT_GT(run.measure("front_error"), ci_run().measure("front_error") + 0.02);
+  EXPECT_LT(run.measure("front_error"), ci_run().measure("front_error") - 0.02);
+  EXPECT_LE(run.measure("ritter_margin"), 0.0);
 }
 
 }  // namespace

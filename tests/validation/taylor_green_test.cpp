@@ -38,7 +38,7 @@ TEST(TaylorGreenField, IsTangentialOnTheWallsAndDivergenceFree) {
 // is the advection-projection split's energy loss |(I - P) u*|^2, first order in dt (inviscid at
 // 128^2: 3.3% of the energy in 1 s at CFL 1, 1.8% at 0.5). Advection-reflection
 // (solvers/advection_reflection.h, the same projections per second) removes it: measured 0.23%.
-TEST(TaylorGreenSlow, ViscousEnergyDecayRateWithinFivePercentOfTheoryAt128) {
+TEST(TaylorGreen, ViscousEnergyDecayRateWithinFivePercentOfTheoryAt128WithAdvectionReflection) {
   CaseSettings settings = testing::ci_settings(128);
   settings.advection_reflection = true;
   const CaseRun run = run_taylor_green(testing::source_dir(), settings, true);
