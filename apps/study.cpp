@@ -161,6 +161,15 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
       base.tolerance = 1e-8;  // the scene's own: a pool at rest wants a tight projection
       sweep(c.plan, "resolution", base, q ? std::vector<int>{50, 100} : std::vector<int>{50, 100, 200}, res);
     }
+    if (!q) {  // around the jittered pool at the scene's 100 cells per m
+      CaseSettings base;
+      base.seeding = "jittered";
+      base.tolerance = 1e-8;
+      add_transfers(c.plan, base);
+      sweep(c.plan, "solver", base, solvers, solver);
+      sweep(c.plan, "cfl", base, std::vector<double>{0.5, 1, 2}, cfl);
+      sweep(c.plan, "threads", base, std::vector<int>{1, 2}, threads);
+    }
     cases.push_back(std::move(c));
   }
   {  // 3 Taylor-Green, viscous
@@ -196,7 +205,12 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
     CaseSettings base;
     base.resolution = q ? 32 : 64;
     sweep(c.plan, "resolution", base, q ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 96}, res);
-    if (!q) sweep(c.plan, "cfl", base, std::vector<double>{1, 2, 5}, cfl);
+    if (!q) {
+      sweep(c.plan, "cfl", base, std::vector<double>{1, 2, 5}, cfl);
+      add_transfers(c.plan, base);
+      sweep(c.plan, "solver", base, solvers, solver);
+      sweep(c.plan, "threads", base, std::vector<int>{1, 2}, threads);
+    }
     cases.push_back(std::move(c));
   }
   for (const auto problem : {validation::PoissonProblem::kFreeSurface, validation::PoissonProblem::kSolid}) {  // 5
@@ -241,6 +255,10 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
                   {}};
       sweep(v.plan, "cfl", CaseSettings{}, q ? std::vector<double>{1, 5} : std::vector<double>{1, 2, 5}, cfl);
       plan_one(v.plan, "reflection", reflecting(CaseSettings{}));
+      if (!q && scene == "dam_break") {  // the transfers and both cores on one scene
+        add_transfers(v.plan, CaseSettings{});
+        sweep(v.plan, "threads", CaseSettings{}, std::vector<int>{1, 2}, threads);
+      }
       cases.push_back(std::move(v));
     }
   }
