@@ -106,7 +106,7 @@ TEST(MartinMoyceSlow, FrontWithinTenPercentOfTheExperimentForTBetweenOneAndThree
 // The floor's law of the wall (a study sweep, not the case) slows the front: measured 8.2%
 // against the case's 12.6% at 32 cells per a (8.1-8.2% over particles.seed 1-6; 9.0%, 8.4%,
 // 9.1%, 9.3% at 16, 64, 128, 256 cells per a).
-TEST(MartinMoyce, TheFloorsLawOfTheWallSlowsTheFront) {
+TEST(MartinMoyce, TheFloorsLawOfTheWallBrakesTheFront) {
   CaseSettings settings = testing::ci_settings(32);
   settings.extra_overrides = martin_moyce_wall_law_floor();
   const CaseRun run = run_martin_moyce(testing::source_dir(), settings);
