@@ -110,7 +110,7 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
 
   // face_velocity: friction of the seed's Eq. (10) near walls and colliders; the wall stress of
   // the law of the wall beside walls that use it (reads liquid_phi)
-  apply_friction(grid, solids, p.friction, s.face_velocity);
+  apply_friction(grid, solids, p.friction, p.viscosity > 0.0, s.face_velocity);
   const bool wall_law =
       apply_wall_law(grid, solids, p.viscosity / p.density, dt, s.liquid_phi, s.face_velocity);
   lap(Stage::kBoundary);

@@ -6,11 +6,12 @@
 #include <vector>
 
 #include "core/parallel.h"
+#include "solvers/viscosity.h"
 #include "transfer/faces_to_particles.h"
 
 namespace tide {
 
-void apply_friction(const Grid& grid, const SolidGeometry& solids, double friction,
+void apply_friction(const Grid& grid, const SolidGeometry& solids, double friction, bool viscous,
                     FaceField& u) {
   const auto& near = solids.near_solid_faces;
   if (near.empty()) return;
@@ -29,8 +30,12 @@ void apply_friction(const Grid& grid, const SolidGeometry& solids, double fricti
     const FaceId f = near[k].face;
     const BoundaryMaterial m = solids.material(near[k].surface);
     const double lambda = m.friction.value_or(friction);
-    // Wall-law walls get their stress from apply_wall_law (solvers/wall_law.h) instead.
-    if (m.slip == SlipCondition::kWallLaw || (m.slip == SlipCondition::kFree && !(lambda > 0.0))) {
+    // Wall-law walls get their stress from apply_wall_law (solvers/wall_law.h) instead, and a
+    // viscous fluid's no-slip walls from the viscosity stage.
+    const bool viscous_wall =
+        viscous && near[k].surface < kFirstCollider && viscous_no_slip_wall(solids, near[k].surface);
+    if (m.slip == SlipCondition::kWallLaw || viscous_wall ||
+        (m.slip == SlipCondition::kFree && !(lambda > 0.0))) {
       updated[k] = u[f];
       return;
     }

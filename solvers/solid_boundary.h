@@ -15,7 +15,12 @@
 // is subtracted first: the law acts on u - u_s, then u_s is added back, so a no-slip surface
 // drags the fluid to its own tangential velocity. A face whose surface has friction 0 and free
 // slip is left exactly as it is, and so is a face of a wall whose slip is wall_law (its stress
-// comes from apply_wall_law, solvers/wall_law.h).
+// comes from apply_wall_law, solvers/wall_law.h). With `viscous` (a viscous fluid, mu > 0), a
+// domain wall whose slip is `no` is left alone too: the viscosity stage has imposed u = 0 at
+// the wall itself through the wall's viscous stress (solvers/viscosity.h), and zeroing the face
+// half a cell from it would move the wall by half a cell into the fluid (a layer of h/2 at rest,
+// a first-order error that brakes a flow along the wall in proportion to the cell size). An
+// inviscid fluid has no stress to carry the condition: there the face is zeroed.
 //
 // After extrapolation, constrain_solid_faces sets the faces closed by solids: the domain-wall
 // faces to 0 (the wall's normal velocity) and collider-interior faces to the tangential part of
@@ -28,7 +33,7 @@
 
 namespace tide {
 
-void apply_friction(const Grid& grid, const SolidGeometry& solids, double friction,
+void apply_friction(const Grid& grid, const SolidGeometry& solids, double friction, bool viscous,
                     FaceField& face_velocity);
 
 void constrain_solid_faces(const Grid& grid, const SolidGeometry& solids, FaceField& face_velocity);

@@ -12,22 +12,27 @@
 namespace tide {
 namespace {
 
-// Spacings to the same-axis neighbours a face lacks because a domain wall cuts them off (the
-// tangential component next to a wall). Only the MAC grid knows this today.
-SmallList<double, 4> missing_wall_spacings(const Grid& grid, FaceId f) {
-  SmallList<double, 4> spacing;
+// The same-axis neighbours a face lacks because a domain wall cuts them off (the tangential
+// component next to a wall): the wall (kWallLeft .. kWallTop) and the spacing to where the
+// neighbour would be. Only the MAC grid knows this today.
+struct MissingWallNeighbour {
+  int wall;
+  double spacing;
+};
+SmallList<MissingWallNeighbour, 4> missing_wall_neighbours(const Grid& grid, FaceId f) {
+  SmallList<MissingWallNeighbour, 4> missing;
   const auto* mac = dynamic_cast<const MacGrid*>(&grid);
-  if (mac == nullptr) return spacing;
+  if (mac == nullptr) return missing;
   const auto [i, j] = mac->face_ij(f);
   const Vec2 h = mac->spacing();
   if (grid.face_axis(f) == Axis::kX) {  // x-faces: walls below and above
-    if (j == 0) spacing.push_back(h.y());
-    if (j == mac->ny() - 1) spacing.push_back(h.y());
+    if (j == 0) missing.push_back({kWallBottom, h.y()});
+    if (j == mac->ny() - 1) missing.push_back({kWallTop, h.y()});
   } else {  // y-faces: walls left and right
-    if (i == 0) spacing.push_back(h.x());
-    if (i == mac->nx() - 1) spacing.push_back(h.x());
+    if (i == 0) missing.push_back({kWallLeft, h.x()});
+    if (i == mac->nx() - 1) missing.push_back({kWallRight, h.x()});
   }
-  return spacing;
+  return missing;
 }
 
 // Where the no-slip wall lies between an unknown face at xf and a same-axis neighbour at xn that
@@ -46,6 +51,10 @@ double solid_wall_fraction(const SolidGeometry& solids, const Vec2& xf, const Ve
 }
 
 }  // namespace
+
+bool viscous_no_slip_wall(const SolidGeometry& solids, int wall) {
+  return solids.material(wall).slip == SlipCondition::kNo;
+}
 
 namespace {
 
@@ -72,6 +81,9 @@ ViscositySystem viscosity_system(const G& grid, const SolidGeometry& solids, con
   parallel_for(static_cast<std::size_t>(n),
                [&](std::size_t row) { face_row[sys.row_face[row]] = static_cast<Index>(row); });
   const double nu_dt = params.viscosity / params.density * dt;
+  std::array<bool, 4> no_slip{};
+  for (int wall = kWallLeft; wall <= kWallTop; ++wall)
+    no_slip[wall] = params.no_slip_walls || viscous_no_slip_wall(solids, wall);
   sys.rhs.resize(n);
   parallel_for(static_cast<std::size_t>(n), [&](std::size_t row) { sys.rhs[row] = u[sys.row_face[row]]; });
   // Rows in increasing face id.
@@ -93,8 +105,8 @@ ViscositySystem viscosity_system(const G& grid, const SolidGeometry& solids, con
         diagonal += c / solid_wall_fraction(solids, xf, grid.face_center(nb));
       }
     }
-    if (params.no_slip_walls)
-      for (double spacing : missing_wall_spacings(grid, f)) diagonal += 2.0 * nu_dt / (spacing * spacing);
+    for (const MissingWallNeighbour& m : missing_wall_neighbours(grid, f))
+      if (no_slip[m.wall]) diagonal += 2.0 * nu_dt / (m.spacing * m.spacing);
     entries[count++] = {row, diagonal};
     return count;
   }, sys.matrix);

@@ -10,7 +10,8 @@
 // the two face centres (theta of the spacing: coefficient c_k / theta); neighbours in air are free (zero normal derivative, the traction-
 // free surface approximation). Where a face has no neighbour because a domain wall is there (the
 // tangential component next to a wall), the wall is no-slip (ghost value -u_f at half a spacing:
-// 2 c_k on the diagonal) when `no_slip_walls`, else free slip. The matrix is symmetric with
+// 2 c_k on the diagonal, the wall's viscous stress mu u_f / (h/2)) when `no_slip_walls` or when
+// that wall's slip is `no` (viscous_no_slip_wall), else free slip. The matrix is symmetric with
 // diagonal >= 1: SPD for any dt, so the step is unconditionally stable.
 // Built and solved only when mu > 0.
 
@@ -23,10 +24,15 @@ namespace tide {
 struct ViscosityParams {
   double viscosity = 0.0;  // dynamic mu [Pa*s]
   double density = 1000.0;  // [kg/m^3]
-  bool no_slip_walls = false;
+  bool no_slip_walls = false;  // every wall no-slip, whatever its slip condition
   // Start the solve from the explicit velocity (the right-hand side) rather than 0.
   bool warm_start = true;
 };
+
+// Whether the viscosity stage imposes no-slip at domain wall `wall` (kWallLeft .. kWallTop) by
+// itself: its slip is `no`. The boundary stage then leaves that wall's tangential faces to the
+// viscous stress (apply_friction with `viscous`, solvers/solid_boundary.h).
+bool viscous_no_slip_wall(const SolidGeometry& solids, int wall);
 
 struct ViscositySystem {
   SparseMatrix matrix;

@@ -85,7 +85,7 @@ void expect_zero_friction_leaves_the_field_bitwise(const MacGrid& g, const Solid
                                                    std::uint32_t seed) {
   FaceField u = testing::random_face_field(g, seed);
   const FaceField before = u;
-  apply_friction(g, solids, 0.0, u);
+  apply_friction(g, solids, 0.0, false, u);
   EXPECT_EQ(std::memcmp(u.data(), before.data(), sizeof(double) * u.size()), 0);
 }
 
@@ -111,7 +111,7 @@ TEST(ApplyFriction, FiniteFrictionReducesTheTangentialSpeedByLambdaTimesThePress
     SCOPED_TRACE(walls_zero ? "walls zero" : "walls uniform");
     FaceField u = uniform(g, 2.0, -1.0, walls_zero);
     const FaceField before = u;
-    apply_friction(g, solids, lambda, u);
+    apply_friction(g, solids, lambda, false, u);
     const double floor_u = walls_zero ? 1.9 : 1.8;
     const double right_v = walls_zero ? -0.8 : -0.6;
     for (FaceId f = 0; f < g.num_faces(); ++f) {
@@ -133,7 +133,7 @@ TEST(ApplyFriction, LargeFrictionStopsButNeverReversesTheTangentialMotion) {
     SCOPED_TRACE(lambda);
     FaceField u = uniform(g, 2.0, -1.0, true);
     const FaceField before = u;
-    apply_friction(g, solids, lambda, u);
+    apply_friction(g, solids, lambda, false, u);
     for (FaceId f = 0; f < g.num_faces(); ++f) {
       const Side s = side_of(g, f);
       if (s == Side::kFloor || s == Side::kRight)
@@ -156,7 +156,7 @@ TEST(ApplyFriction, FluidMovingAwayFromEveryWallIsUntouched) {
     u[f] = g.face_axis(f) == Axis::kX ? 0.5 - x.x() : 0.5 - x.y();
   }
   const FaceField before = u;
-  apply_friction(g, solids, std::numeric_limits<double>::infinity(), u);
+  apply_friction(g, solids, std::numeric_limits<double>::infinity(), false, u);
   EXPECT_EQ(std::memcmp(u.data(), before.data(), sizeof(double) * u.size()), 0);
 }
 
@@ -171,7 +171,7 @@ TEST(ApplyFriction, CircleColliderUsesTheRadialNormal) {
   const double lambda = 0.6;
   FaceField u = uniform(g, v.x(), v.y(), false);
   const FaceField before = u;
-  apply_friction(g, solids, lambda, u);
+  apply_friction(g, solids, lambda, false, u);
   std::set<FaceId> near;
   int pressing = 0, away = 0;
   for (const NearSolidFace& nf : solids.near_solid_faces) {
@@ -261,7 +261,7 @@ TEST(ApplyFriction, NoSlipDrivesTheTangentialVelocityToTheMovingSolidsVelocity) 
     SCOPED_TRACE(pressing ? "pressing into the solid" : "moving away");
     const SolidGeometry solids = moving_box(g, BoundaryMaterial{std::nullopt, SlipCondition::kNo}, us);
     FaceField u = uniform(g, 2.0, pressing ? -1.0 : 1.0, true);
-    apply_friction(g, solids, 0.0, u);
+    apply_friction(g, solids, 0.0, false, u);
     int checked = 0;
     for (const NearSolidFace& nf : solids.near_solid_faces) {
       if (nf.surface != kFirstCollider || nf.normal != Vec2(0, 1)) continue;
@@ -281,7 +281,7 @@ TEST(ApplyFriction, InfiniteFrictionOfAPressingFluidGivesTheSolidsTangentialVelo
   const SolidGeometry solids = moving_box(
       g, BoundaryMaterial{std::numeric_limits<double>::infinity(), SlipCondition::kFree}, us);
   FaceField u = uniform(g, 2.0, -1.0, true);
-  apply_friction(g, solids, 0.0, u);
+  apply_friction(g, solids, 0.0, false, u);
   int checked = 0;
   for (const NearSolidFace& nf : solids.near_solid_faces)
     if (nf.surface == kFirstCollider && nf.normal == Vec2(0, 1) &&
@@ -311,13 +311,47 @@ TEST(ApplyFriction, PerWallMaterialsActOnTheirWallOnly) {
   const SolidGeometry solids = build_solid_geometry(g, std::vector<Collider>{}, walls, 0.0);
   FaceField u = uniform(g, 2.0, -1.0, true);
   const FaceField before = u;
-  apply_friction(g, solids, 0.0, u);
+  apply_friction(g, solids, 0.0, false, u);
   for (FaceId f = 0; f < g.num_faces(); ++f) {
     switch (side_of(g, f)) {
       case Side::kLeft: EXPECT_NEAR(u[f], 0.0, 1e-15) << f; break;
       case Side::kFloor: EXPECT_EQ(u[f], 0.0) << f; break;
       default: EXPECT_EQ(u[f], before[f]) << f;
     }
+  }
+}
+
+TEST(ApplyFriction, LeavesAViscousFluidsNoSlipWallsToTheViscosityStage) {
+  // The same left no-slip wall and a no-slip moving box: for a viscous fluid the wall's faces
+  // are untouched (the viscosity stage imposes u = 0 at the wall itself, solvers/viscosity.h),
+  // the collider's still take its velocity; for an inviscid fluid the wall's are zeroed as above.
+  const MacGrid g(kUnit, 16, 16);
+  WallMaterials walls;
+  walls[kWallLeft].slip = SlipCondition::kNo;
+  const Vec2 us(0.3, 0.1);
+  Collider box{Shape::box(Vec2(0.25, 0.25), Vec2(0.75, 0.5)), ColliderMotion{},
+               BoundaryMaterial{std::nullopt, SlipCondition::kNo}};
+  box.motion.velocity = us;
+  const SolidGeometry solids = build_solid_geometry(g, {box}, walls, 0.0);
+  for (bool viscous : {true, false}) {
+    SCOPED_TRACE(viscous ? "viscous" : "inviscid");
+    FaceField u = uniform(g, 2.0, -1.0, true);
+    const FaceField before = u;
+    apply_friction(g, solids, 0.0, viscous, u);
+    int wall = 0, collider = 0;
+    for (const NearSolidFace& nf : solids.near_solid_faces) {
+      if (nf.surface == kWallLeft && g.face_axis(nf.face) == Axis::kY) {
+        if (viscous) { EXPECT_EQ(u[nf.face], before[nf.face]) << nf.face; }
+        else { EXPECT_NEAR(u[nf.face], 0.0, 1e-15) << nf.face; }
+        ++wall;
+      }
+      if (nf.surface == kFirstCollider && nf.normal == Vec2(0, 1) && g.face_axis(nf.face) == Axis::kX) {
+        EXPECT_NEAR(u[nf.face], us.x(), 1e-14) << nf.face;
+        ++collider;
+      }
+    }
+    EXPECT_GE(wall, 10);
+    EXPECT_GE(collider, 6);
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -10,6 +11,7 @@
 #include "grids/mac_grid.h"
 #include "grids/solid_geometry.h"
 #include "solvers/linear_solver_registry.h"
+#include "solvers/solid_boundary.h"
 #include "solvers/viscosity.h"
 #include "solvers/solver_test_util.h"
 
@@ -148,6 +150,61 @@ TEST(ApplyViscosity, SinusoidalShearDecaysByTheDiscreteBackwardEulerFactor) {
       EXPECT_NEAR(u[f] / before[f], factor, 1e-6) << i << " " << j;
     }
   for (FaceId f = grid.num_x_faces(); f < grid.num_faces(); ++f) EXPECT_NEAR(u[f], 0.0, 1e-12);
+}
+
+// Stokes' first problem on a grid: liquid at rest on a no-slip floor (the floor's own slip
+// condition, not no_slip_walls) set moving at U = 1 along it. The exact answer is Rayleigh's
+// layer
+//   u(y, t) = U erf(y / (2 sqrt(nu t))),
+// the floor's stress mu U / sqrt(pi nu t). Liquid fills a band of columns clear of the side
+// walls (air beside it: no x coupling) up to a free-slip ceiling far above the layer. Each step
+// is the step's viscosity stage and then its boundary stage, apply_friction with `viscous` as
+// given (true: as the step runs a viscous fluid). Returns the largest |u - exact| / U over the
+// band's x-faces after `steps` steps to t_end.
+double rayleigh_layer_error(Index ny, int steps, bool viscous) {
+  const double height = 1.0, t_end = 2.5, nu = 1e-3;  // 2 sqrt(nu t_end) = 0.1
+  const Index nx = 8;
+  const double h = height / static_cast<double>(ny);
+  const MacGrid grid(Box2{Vec2(0.0, 0.0), Vec2(nx * h, height)}, nx, ny);
+  WallMaterials walls;
+  walls[kWallBottom].slip = SlipCondition::kNo;
+  const SolidGeometry solids = build_solid_geometry(grid, std::vector<Collider>{}, walls, 0.0);
+  const CellField phi = block_phi(grid, 2, nx - 3, 0, ny - 1);
+  FaceField u = FaceField::Zero(grid.num_faces());
+  for (Index j = 0; j < ny; ++j)
+    for (Index i = 2; i <= nx - 2; ++i) u[grid.x_face(i, j)] = 1.0;
+  auto s = solver(1e-12);
+  const double dt = t_end / steps;
+  for (int k = 0; k < steps; ++k) {
+    const SolveReport report = apply_viscosity(
+        grid, solids, phi, dt, {.viscosity = nu * 1000.0, .density = 1000.0}, *s, u);
+    if (!report.converged) ADD_FAILURE() << "step " << k;
+    apply_friction(grid, solids, 0.0, viscous, u);
+  }
+  double worst = 0.0;
+  for (Index j = 0; j < ny; ++j) {
+    const double exact = std::erf((j + 0.5) * h / (2.0 * std::sqrt(nu * t_end)));
+    for (Index i = 2; i <= nx - 2; ++i)
+      worst = std::max(worst, std::abs(u[grid.x_face(i, j)] - exact));
+  }
+  return worst;
+}
+
+TEST(ApplyViscosity, ANoSlipFloorGrowsRayleighsLayerAtSecondOrder) {
+  // The wall sits on the floor itself (ghost value -u half a cell below the first face), so the
+  // profile converges at second order in h: measured 0.0135, 0.0033, 0.00086 at 32, 64, 128
+  // cells (backward Euler's own error, first order in dt, is below 1e-4 at 2000 steps: 0.0035
+  // at 500, 0.0032 at 8000 steps, 64 cells).
+  const double coarse = rayleigh_layer_error(32, 2000, true);
+  const double fine = rayleigh_layer_error(64, 2000, true);
+  EXPECT_LT(coarse, 0.02);
+  EXPECT_LT(fine, 0.005);
+  EXPECT_GT(std::log2(coarse / fine), 1.8) << coarse << " " << fine;
+  // Holding the first row of faces at rest as well (the inviscid fluid's no-slip, and what a
+  // viscous one had before the fifteenth session's fix) moves the wall half a cell into the
+  // liquid: an error of about (h / 2) U / sqrt(pi nu t) = 0.18 U at 32 cells, first order.
+  const double held = rayleigh_layer_error(32, 2000, false);
+  EXPECT_GT(held, 0.1) << held;
 }
 
 TEST(ApplyViscosity, ZeroViscosityBuildsNothingAndLeavesTheFieldBitwiseUntouched) {
