@@ -139,14 +139,14 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
     sweep(c.plan, "cfl", base, q ? std::vector<double>{1, 3} : std::vector<double>{0.5, 1, 2, 3, 5}, cfl);
     sweep(c.plan, "threads", base, std::vector<int>{1, 2}, threads);
     plan_one(c.plan, "reflection", reflecting(base));
-    // Two models of the experiment's floor beside the free-slip case: the laminar no-slip floor
-    // and the law of the wall, each with water's viscosity (README, Martin & Moyce notes).
+    // Two other models beside the case's no-slip water: the floor's law of the wall, and the
+    // inviscid scene with free-slip walls (README, Martin & Moyce notes).
     CaseSettings wall_law = base;
     wall_law.extra_overrides = validation::martin_moyce_wall_law_floor();
     sweep(c.plan, "wall_law_floor", wall_law, q ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 128}, res);
-    CaseSettings no_slip = base;
-    no_slip.extra_overrides = validation::martin_moyce_no_slip_floor();
-    sweep(c.plan, "no_slip_floor", no_slip, q ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 128}, res);
+    CaseSettings free_slip = base;
+    free_slip.extra_overrides = validation::martin_moyce_free_slip();
+    sweep(c.plan, "free_slip", free_slip, q ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 128}, res);
     // The scene's water has surface tension (0.0728 N/m); without it, for what it changes.
     CaseSettings no_sigma = base;
     no_sigma.extra_overrides = {"fluid.surface_tension=0"};

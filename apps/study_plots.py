@@ -26,7 +26,7 @@ import numpy as np  # noqa: E402
 SWEEP_MARKERS = {"resolution": "o", "resolution_pic": "o", "transfer": "s", "solver": "^",
                  "tolerance": "v", "cfl": "D", "threads": "P", "solver_tolerance": "^", "resolution_clamp": "*",
                  "reflection": "X", "resolution_reflection": "h", "cfl_reflection": "d",
-                 "transfer_reflection": "p", "no_slip_floor": "<", "wall_law_floor": ">"}
+                 "transfer_reflection": "p", "free_slip": "<", "wall_law_floor": ">"}
 
 
 def read_rows(directory):
@@ -53,8 +53,8 @@ def run_label(r):
         return transfer_label(r)
     if sweep == "cfl_reflection":
         return "cfl %g +refl" % r["cfl"]
-    if sweep == "no_slip_floor":
-        return "%d no-slip floor" % r["resolution"]
+    if sweep == "free_slip":
+        return "%d free-slip" % r["resolution"]
     if sweep == "wall_law_floor":
         return "%d law-of-the-wall floor" % r["resolution"]
     if sweep == "solver":
@@ -193,10 +193,10 @@ def main(directory):
         fig.savefig(os.path.join(directory, "convergence.png"), dpi=110)
         plt.close(fig)
 
-    # Martin & Moyce curves of the resolution sweeps: the case's free-slip walls (solid), the floor's
-    # law of the wall (dashed) and the laminar no-slip floor (dash-dotted).
-    wall_models = {"resolution": ("-", ", free-slip"), "wall_law_floor": ("--", ", law-of-the-wall floor"),
-                   "no_slip_floor": ("-.", ", no-slip floor")}
+    # Martin & Moyce curves of the resolution sweeps: the case's no-slip walls (solid), the floor's
+    # law of the wall (dashed) and the inviscid scene's free-slip walls (dash-dotted).
+    wall_models = {"resolution": ("-", ", no-slip"), "wall_law_floor": ("--", ", law-of-the-wall floor"),
+                   "free_slip": ("-.", ", free-slip, inviscid")}
     mm = sorted([r for r in rows if r["case"] == "martin_moyce" and r["sweep"] in wall_models],
                 key=lambda r: (list(wall_models).index(r["sweep"]), r["resolution"]))
     if mm:

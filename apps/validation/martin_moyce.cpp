@@ -192,13 +192,12 @@ double front_speed(const std::vector<double>& T, const std::vector<double>& Z, d
   return fitted_slope(t, z);
 }
 
-std::vector<std::string> martin_moyce_no_slip_floor() {
-  return {"fluid.viscosity=1e-3", "boundary.bottom.slip=no"};
+std::vector<std::string> martin_moyce_free_slip() {
+  return {"fluid.viscosity=0",         "boundary.left.slip=free", "boundary.right.slip=free",
+          "boundary.bottom.slip=free", "boundary.top.slip=free"};
 }
 
-std::vector<std::string> martin_moyce_wall_law_floor() {
-  return {"fluid.viscosity=1e-3", "boundary.bottom.slip=wall_law"};
-}
+std::vector<std::string> martin_moyce_wall_law_floor() { return {"boundary.bottom.slip=wall_law"}; }
 
 CaseRun run_martin_moyce(const std::string& source_dir, const CaseSettings& settings) {
   const int per_a = settings.resolution > 0 ? settings.resolution : 32;

@@ -81,21 +81,20 @@ double martin_moyce_normalised_shift(const MartinMoyceData& data, const std::vec
 // The least-squares slope dZ/dT of (T, Z) over T in [t0, t1] (at least two samples).
 double front_speed(const std::vector<double>& T, const std::vector<double>& Z, double t0, double t1);
 
-// Floor models (scene overrides for CaseSettings::extra_overrides; the study's sweeps). The
-// case's scene is inviscid with free-slip walls, and its front runs ahead of the experiment
-// (README, "Validation"). Why the floor: the surge's tip is a few mm thick, the floor's boundary
-// layer sqrt(nu t) = 0.48 mm at T = 3 (t = 0.23 s); the back wall's layer is under 1% of the
-// column's width.
-// - martin_moyce_no_slip_floor(): the resolved laminar floor, water's viscosity and a no-slip
-//   floor (the tangential velocity removed on the faces half a cell from it). It brakes too
-//   much while that half cell is thicker than the boundary layer; once the layer is resolved
-//   the front moves on toward the free-slip answer.
-// - martin_moyce_wall_law_floor(): water's viscosity and the stress of Spalding's law of the wall
-//   on the floor (slip: wall_law, solvers/wall_law.h), a model of a turbulent floor layer: front
-//   8.2% at 32 cells per a. Not the case: it was tried after the other models had missed this
+// Other models of the experiment (scene overrides for CaseSettings::extra_overrides; the study's
+// sweeps). The case's scene is water (viscosity 1e-3 Pa s, surface tension 0.0728 N/m) on
+// no-slip walls, the laminar Navier-Stokes problem of the experiment in 2D; its front runs ahead
+// of the experiment's (README, "Validation"). The surge's tip is a few mm thick, the floor's
+// boundary layer sqrt(nu t) = 0.48 mm at T = 3 (t = 0.23 s).
+// - martin_moyce_free_slip(): inviscid, free-slip walls (the case until the fifteenth session;
+//   until then a no-slip wall held its first row of faces at rest, half a cell into the fluid,
+//   and the laminar floor did not converge; solvers/solid_boundary.h).
+// - martin_moyce_wall_law_floor(): the stress of Spalding's law of the wall on the floor
+//   (slip: wall_law, solvers/wall_law.h) instead of the laminar no-slip floor, a model of a
+//   turbulent floor layer. Not the case: it was tried after the other models had missed this
 //   target, and on a second column that was not used to choose it (n^2 = 2) it did not do what
 //   was set beforehand as the test of the hypothesis (README).
-std::vector<std::string> martin_moyce_no_slip_floor();
+std::vector<std::string> martin_moyce_free_slip();
 std::vector<std::string> martin_moyce_wall_law_floor();
 
 // Runs the scene with `settings`; resolution = cells per a (default 32: 256 x 64).

@@ -153,13 +153,15 @@ TEST(MartinMoyce, ColumnHeightWithinTenPercentOfTheExperimentAndFrontBehindRitte
 // 12.3% at the largest allowed shift 0.2; README "Validation"): from T = 2 on its front ran at
 // about 1.9 sqrt(g a), near Ritter's 2, the experiment's at 1.4, and it did not improve with
 // resolution (18.0% at 64 cells per a, 18.1% at 128) or a stricter front (14.0% counting only
-// columns with a cell's depth of liquid). Water's surface tension (the scene's sigma = 0.0728 N/m,
-// solvers/surface_curvature.h) brakes the thin tip: 12.6% at 32 cells per a, 11.9% at 64, 11.6%
-// at 128, 11.5% at 256 (at 32 with the largest shift, 0.2: 8.3%), the front at about 1.8
-// sqrt(g a). Two floor models were tried (martin_moyce.h): the laminar no-slip floor does not
-// converge to the experiment; the law of the wall gives 8.2% but was chosen after the others
-// missed, and failed the check set for it beforehand on a second column (README). It stays
-// here, failing.
+// columns with a cell's depth of liquid). Water's surface tension (sigma = 0.0728 N/m,
+// solvers/surface_curvature.h) brakes the thin tip: 12.6% at 32 cells per a, 11.5% at 256. Water's
+// viscosity on no-slip walls (the case since the fifteenth session, when the no-slip wall was put
+// on the wall instead of half a cell into the fluid) brakes it a little more, and converges:
+// 12.8%, 11.1%, 10.1%, 9.7%, 9.5% at 16, 32, 64, 128, 256 cells per a; the front at 1.73-1.77
+// sqrt(g a). The law of the wall gives 8.2% but was chosen after the others missed, and failed
+// the check set for it beforehand on a second column (README). It stays here, failing at the
+// documented shift; on the experiment's clock it passes (9.6%), a measure adopted after the
+// failure, which therefore does not replace the documented one.
 TEST(MartinMoyceSlow, FrontWithinTenPercentOfTheExperimentForTBetweenOneAndThree) {
   const CaseRun& run = ci_run();
   RecordProperty("front_error", std::to_string(run.measure("front_error")));
@@ -167,15 +169,17 @@ TEST(MartinMoyceSlow, FrontWithinTenPercentOfTheExperimentForTBetweenOneAndThree
   RecordProperty("front_error_normalised", std::to_string(run.measure("front_error_normalised")));
   EXPECT_LE(run.measure("front_error"), 0.10);
   // On the experiment's own clock as well (Z = 1.44 at T = 0.80; martin_moyce.h), a shift the
-  // issue allows: it fails there too (README).
+  // issue allows (README).
   EXPECT_GE(run.measure("normalised_shift"), 0.0);  // a delay, as the issue's allowance
   EXPECT_LE(run.measure("normalised_shift"), kMartinMoyceTimeShiftMax);
   EXPECT_LE(run.measure("front_error_normalised"), 0.10);
 }
 
 // The floor's law of the wall (a study sweep, not the case) slows the front: measured 8.2%
-// against the case's 12.6% at 32 cells per a (8.1-8.2% over particles.seed 1-6; 9.0%, 8.4%,
-// 9.1%, 9.3% at 16, 64, 128, 256 cells per a).
+// against the case's 11.1% at 32 cells per a (fourteenth session, against the free-slip case's
+// 12.6%: 8.1-8.2% over particles.seed 1-6; 9.0%, 8.4%, 9.1%, 9.3% at 16, 64, 128, 256 cells per a).
+// And the case's no-slip walls slow it against free-slip walls and no viscosity (measured front
+// speed over T = 2.07..3.04: 1.77 against 1.82 sqrt(g a)).
 TEST(MartinMoyce, TheFloorsLawOfTheWallBrakesTheFront) {
   CaseSettings settings = testing::ci_settings(32);
   settings.extra_overrides = martin_moyce_wall_law_floor();
@@ -183,6 +187,15 @@ TEST(MartinMoyce, TheFloorsLawOfTheWallBrakesTheFront) {
   RecordProperty("front_error", std::to_string(run.measure("front_error")));
   EXPECT_LT(run.measure("front_error"), ci_run().measure("front_error") - 0.02);
   EXPECT_LE(run.measure("ritter_margin"), 0.0);
+}
+
+TEST(MartinMoyce, TheNoSlipWallsBrakeTheFrontAgainstFreeSlip) {
+  CaseSettings settings = testing::ci_settings(32);
+  settings.extra_overrides = martin_moyce_free_slip();
+  const CaseRun free_slip = run_martin_moyce(testing::source_dir(), settings);
+  RecordProperty("front_speed_free_slip", std::to_string(free_slip.measure("front_speed")));
+  EXPECT_LT(ci_run().measure("front_speed"), free_slip.measure("front_speed") - 0.03);
+  EXPECT_LT(ci_run().measure("front_error"), free_slip.measure("front_error"));
 }
 
 }  // namespace
