@@ -33,7 +33,7 @@ void apply_friction(const Grid& grid, const SolidGeometry& solids, double fricti
     // Wall-law walls get their stress from apply_wall_law (solvers/wall_law.h) instead, and a
     // viscous fluid's no-slip walls from the viscosity stage.
     const bool viscous_wall =
-        viscous && near[k].surface < kFirstCollider && viscous_no_slip_wall(solids, near[k].surface);
+        viscous && near[k].surface < kFirstCollider && viscous_no_slip_wall(grid, solids, near[k].surface);
     if (m.slip == SlipCondition::kWallLaw || viscous_wall ||
         (m.slip == SlipCondition::kFree && !(lambda > 0.0))) {
       updated[k] = u[f];

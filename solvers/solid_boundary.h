@@ -16,7 +16,7 @@
 // drags the fluid to its own tangential velocity. A face whose surface has friction 0 and free
 // slip is left exactly as it is, and so is a face of a wall whose slip is wall_law (its stress
 // comes from apply_wall_law, solvers/wall_law.h). With `viscous` (a viscous fluid, mu > 0), a
-// domain wall whose slip is `no` is left alone too: the viscosity stage has imposed u = 0 at
+// domain wall whose slip is `no` is left alone too (on the MAC grid, viscous_no_slip_wall): the viscosity stage has imposed u = 0 at
 // the wall itself through the wall's viscous stress (solvers/viscosity.h), and zeroing the face
 // half a cell from it would move the wall by half a cell into the fluid (a layer of h/2 at rest,
 // a first-order error that brakes a flow along the wall in proportion to the cell size). An

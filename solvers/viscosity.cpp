@@ -52,8 +52,9 @@ double solid_wall_fraction(const SolidGeometry& solids, const Vec2& xf, const Ve
 
 }  // namespace
 
-bool viscous_no_slip_wall(const SolidGeometry& solids, int wall) {
-  return solids.material(wall).slip == SlipCondition::kNo;
+bool viscous_no_slip_wall(const Grid& grid, const SolidGeometry& solids, int wall) {
+  return solids.material(wall).slip == SlipCondition::kNo &&
+         dynamic_cast<const MacGrid*>(&grid) != nullptr;
 }
 
 namespace {
@@ -83,7 +84,7 @@ ViscositySystem viscosity_system(const G& grid, const SolidGeometry& solids, con
   const double nu_dt = params.viscosity / params.density * dt;
   std::array<bool, 4> no_slip{};
   for (int wall = kWallLeft; wall <= kWallTop; ++wall)
-    no_slip[wall] = params.no_slip_walls || viscous_no_slip_wall(solids, wall);
+    no_slip[wall] = params.no_slip_walls || viscous_no_slip_wall(grid, solids, wall);
   sys.rhs.resize(n);
   parallel_for(static_cast<std::size_t>(n), [&](std::size_t row) { sys.rhs[row] = u[sys.row_face[row]]; });
   // Rows in increasing face id.

@@ -30,9 +30,14 @@ struct ViscosityParams {
 };
 
 // Whether the viscosity stage imposes no-slip at domain wall `wall` (kWallLeft .. kWallTop) by
-// itself: its slip is `no`. The boundary stage then leaves that wall's tangential faces to the
-// viscous stress (apply_friction with `viscous`, solvers/solid_boundary.h).
-bool viscous_no_slip_wall(const SolidGeometry& solids, int wall);
+// itself because of the wall's own material: its slip is `no`, and the grid knows where the wall
+// ghost goes (the MAC grid; missing_wall_neighbours in the source). The boundary stage then
+// leaves that wall's tangential faces to the viscous stress (apply_friction with `viscous`,
+// solvers/solid_boundary.h); on another grid it keeps holding them at rest. (`no_slip_walls`,
+// from boundary.friction .inf, also puts the ghost on every wall, but there the boundary stage
+// keeps its friction law: infinite friction stops the tangential motion of fluid pressing into
+// a wall, the seed's Eq. (10).)
+bool viscous_no_slip_wall(const Grid& grid, const SolidGeometry& solids, int wall);
 
 struct ViscositySystem {
   SparseMatrix matrix;

@@ -152,58 +152,74 @@ TEST(ApplyViscosity, SinusoidalShearDecaysByTheDiscreteBackwardEulerFactor) {
   for (FaceId f = grid.num_x_faces(); f < grid.num_faces(); ++f) EXPECT_NEAR(u[f], 0.0, 1e-12);
 }
 
-// Stokes' first problem on a grid: liquid at rest on a no-slip floor (the floor's own slip
+// Stokes' first problem on a grid: liquid at rest beside one no-slip wall (the wall's own slip
 // condition, not no_slip_walls) set moving at U = 1 along it. The exact answer is Rayleigh's
 // layer
-//   u(y, t) = U erf(y / (2 sqrt(nu t))),
-// the floor's stress mu U / sqrt(pi nu t). Liquid fills a band of columns clear of the side
-// walls (air beside it: no x coupling) up to a free-slip ceiling far above the layer. Each step
-// is the step's viscosity stage and then its boundary stage, apply_friction with `viscous` as
-// given (true: as the step runs a viscous fluid). Returns the largest |u - exact| / U over the
-// band's x-faces after `steps` steps to t_end.
-double rayleigh_layer_error(Index ny, int steps, bool viscous) {
-  const double height = 1.0, t_end = 2.5, nu = 1e-3;  // 2 sqrt(nu t_end) = 0.1
-  const Index nx = 8;
-  const double h = height / static_cast<double>(ny);
-  const MacGrid grid(Box2{Vec2(0.0, 0.0), Vec2(nx * h, height)}, nx, ny);
+//   u(d, t) = U erf(d / (2 sqrt(nu t))),   d the distance from the wall,
+// the wall's stress mu U / sqrt(pi nu t). The liquid is a band clear of the two walls across the
+// flow (air beside it: no coupling along the flow) reaching the free-slip wall opposite, far
+// beyond the layer. Each step is the step's viscosity stage and then its boundary stage:
+//   kAsTheStepRuns: the wall's material in both, apply_friction told the fluid is viscous;
+//   kHeldFirstRow: the treatment before the fifteenth session, the viscosity solve with the wall
+//   free-slip and the first row of tangential faces held at rest.
+// Returns the largest |u - exact| / U over the band's tangential faces after `steps` steps.
+enum class WallTreatment { kAsTheStepRuns, kHeldFirstRow };
+double rayleigh_layer_error(int wall, Index n, int steps, WallTreatment treatment) {
+  const double length = 1.0, t_end = 2.5, nu = 1e-3;  // 2 sqrt(nu t_end) = 0.1
+  const bool along_x = wall == kWallBottom || wall == kWallTop;  // flow along x: x-faces
+  const Index across = 8;  // cells across the flow: air, liquid, air
+  const double h = length / static_cast<double>(n);
+  const Index nx = along_x ? across : n, ny = along_x ? n : across;
+  const MacGrid grid(Box2{Vec2(0.0, 0.0), Vec2(nx * h, ny * h)}, nx, ny);
   WallMaterials walls;
-  walls[kWallBottom].slip = SlipCondition::kNo;
+  walls[wall].slip = SlipCondition::kNo;
   const SolidGeometry solids = build_solid_geometry(grid, std::vector<Collider>{}, walls, 0.0);
-  const CellField phi = block_phi(grid, 2, nx - 3, 0, ny - 1);
+  const SolidGeometry free_walls =
+      build_solid_geometry(grid, std::vector<Collider>{}, WallMaterials{}, 0.0);
+  const CellField phi = along_x ? block_phi(grid, 2, nx - 3, 0, ny - 1)
+                                : block_phi(grid, 0, nx - 1, 2, ny - 3);
+  // The band's tangential faces and their distance from the wall.
+  std::vector<std::pair<FaceId, double>> band;
+  for (Index k = 0; k < n; ++k)
+    for (Index m = 2; m <= across - 2; ++m) {
+      const double d = (wall == kWallBottom || wall == kWallLeft ? k + 0.5 : n - k - 0.5) * h;
+      band.push_back({along_x ? grid.x_face(m, k) : grid.y_face(k, m), d});
+    }
   FaceField u = FaceField::Zero(grid.num_faces());
-  for (Index j = 0; j < ny; ++j)
-    for (Index i = 2; i <= nx - 2; ++i) u[grid.x_face(i, j)] = 1.0;
+  for (const auto& [f, d] : band) u[f] = 1.0;
   auto s = solver(1e-12);
+  const bool held = treatment == WallTreatment::kHeldFirstRow;
   const double dt = t_end / steps;
   for (int k = 0; k < steps; ++k) {
-    const SolveReport report = apply_viscosity(
-        grid, solids, phi, dt, {.viscosity = nu * 1000.0, .density = 1000.0}, *s, u);
+    const SolveReport report =
+        apply_viscosity(grid, held ? free_walls : solids, phi, dt,
+                        {.viscosity = nu * 1000.0, .density = 1000.0}, *s, u);
     if (!report.converged) ADD_FAILURE() << "step " << k;
-    apply_friction(grid, solids, 0.0, viscous, u);
+    apply_friction(grid, solids, 0.0, /*viscous=*/!held, u);
   }
   double worst = 0.0;
-  for (Index j = 0; j < ny; ++j) {
-    const double exact = std::erf((j + 0.5) * h / (2.0 * std::sqrt(nu * t_end)));
-    for (Index i = 2; i <= nx - 2; ++i)
-      worst = std::max(worst, std::abs(u[grid.x_face(i, j)] - exact));
-  }
+  for (const auto& [f, d] : band)
+    worst = std::max(worst, std::abs(u[f] - std::erf(d / (2.0 * std::sqrt(nu * t_end)))));
   return worst;
 }
 
-TEST(ApplyViscosity, ANoSlipFloorGrowsRayleighsLayerAtSecondOrder) {
-  // The wall sits on the floor itself (ghost value -u half a cell below the first face), so the
-  // profile converges at second order in h: measured 0.0135, 0.0033, 0.00086 at 32, 64, 128
-  // cells (backward Euler's own error, first order in dt, is below 1e-4 at 2000 steps: 0.0035
-  // at 500, 0.0032 at 8000 steps, 64 cells).
-  const double coarse = rayleigh_layer_error(32, 2000, true);
-  const double fine = rayleigh_layer_error(64, 2000, true);
-  EXPECT_LT(coarse, 0.02);
-  EXPECT_LT(fine, 0.005);
-  EXPECT_GT(std::log2(coarse / fine), 1.8) << coarse << " " << fine;
-  // Holding the first row of faces at rest as well (the inviscid fluid's no-slip, and what a
-  // viscous one had before the fifteenth session's fix) moves the wall half a cell into the
-  // liquid: an error of about (h / 2) U / sqrt(pi nu t) = 0.18 U at 32 cells, first order.
-  const double held = rayleigh_layer_error(32, 2000, false);
+TEST(ApplyViscosity, ANoSlipWallGrowsRayleighsLayerAtSecondOrderOnEachWall) {
+  // The wall sits on the wall itself (ghost value -u half a cell beyond the first face), so the
+  // profile converges at second order in h: on the floor, measured 0.0135, 0.0033, 0.00086 at 32,
+  // 64, 128 cells (backward Euler's own error, first order in dt, is below 1e-4 at 2000 steps:
+  // 0.0035 at 500, 0.0032 at 8000 steps, 64 cells). The four walls are the same problem turned.
+  for (int wall : {kWallLeft, kWallRight, kWallBottom, kWallTop}) {
+    SCOPED_TRACE(wall);
+    const double coarse = rayleigh_layer_error(wall, 32, 2000, WallTreatment::kAsTheStepRuns);
+    const double fine = rayleigh_layer_error(wall, 64, 2000, WallTreatment::kAsTheStepRuns);
+    EXPECT_LT(coarse, 0.02);
+    EXPECT_LT(fine, 0.005);
+    EXPECT_GT(std::log2(coarse / fine), 1.8) << coarse << " " << fine;
+  }
+  // Before the fifteenth session the first row of faces was held at rest and the viscosity solve
+  // saw a free-slip wall: the wall half a cell into the liquid, an error of about
+  // (h / 2) U / sqrt(pi nu t) = 0.18 U at 32 cells, first order.
+  const double held = rayleigh_layer_error(kWallBottom, 32, 2000, WallTreatment::kHeldFirstRow);
   EXPECT_GT(held, 0.1) << held;
 }
 

@@ -157,8 +157,8 @@ TEST(MartinMoyce, ColumnHeightWithinTenPercentOfTheExperimentAndFrontBehindRitte
 // solvers/surface_curvature.h) brakes the thin tip: 12.6% at 32 cells per a, 11.5% at 256. Water's
 // viscosity on no-slip walls (the case since the fifteenth session, when the no-slip wall was put
 // on the wall instead of half a cell into the fluid) brakes it a little more, and converges:
-// 12.8%, 11.1%, 10.1%, 9.7%, 9.5% at 16, 32, 64, 128, 256 cells per a; the front at 1.73-1.77
-// sqrt(g a). The law of the wall gives 8.2% but was chosen after the others missed, and failed
+// 12.8%, 11.1%, 10.1%, 9.7%, 9.5% at 16, 32, 64, 128, 256 cells per a; the front at 1.77 sqrt(g a)
+// at 32, 1.72 at 256. The law of the wall gives 8.2% but was chosen after the others missed, and failed
 // the check set for it beforehand on a second column (README). It stays here, failing at the
 // documented shift; on the experiment's clock it passes (9.6%), a measure adopted after the
 // failure, which therefore does not replace the documented one.
@@ -176,10 +176,9 @@ TEST(MartinMoyceSlow, FrontWithinTenPercentOfTheExperimentForTBetweenOneAndThree
 }
 
 // The floor's law of the wall (a study sweep, not the case) slows the front: measured 8.2%
-// against the case's 11.1% at 32 cells per a (fourteenth session, against the free-slip case's
-// 12.6%: 8.1-8.2% over particles.seed 1-6; 9.0%, 8.4%, 9.1%, 9.3% at 16, 64, 128, 256 cells per a).
-// And the case's no-slip walls slow it against free-slip walls and no viscosity (measured front
-// speed over T = 2.07..3.04: 1.77 against 1.82 sqrt(g a)).
+// against the case's 11.1% at 32 cells per a (9.0%, 8.4%, 9.1% at 16, 64, 128). On the twelfth
+// session's scene, inviscid with free-slip walls elsewhere: 8.2% against 12.6% (8.1-8.2% over
+// particles.seed 1-6; 9.3% at 256).
 TEST(MartinMoyce, TheFloorsLawOfTheWallBrakesTheFront) {
   CaseSettings settings = testing::ci_settings(32);
   settings.extra_overrides = martin_moyce_wall_law_floor();
@@ -189,13 +188,24 @@ TEST(MartinMoyce, TheFloorsLawOfTheWallBrakesTheFront) {
   EXPECT_LE(run.measure("ritter_margin"), 0.0);
 }
 
-TEST(MartinMoyce, TheNoSlipWallsBrakeTheFrontAgainstFreeSlip) {
+// The case's no-slip walls brake the front against free-slip walls and no viscosity, and they do
+// it through the wall's viscous stress, not by holding the first row of faces at rest. Measured
+// front speed over T = 2.07..3.04 at 32 cells per a: the case 1.77 sqrt(g a), free-slip 1.82;
+// the same no-slip walls with an inviscid fluid, whose first row is held at rest (as a viscous
+// fluid's was before the fifteenth session), 1.07 (its height 118% off: the back wall's row holds
+// the column up).
+TEST(MartinMoyce, TheNoSlipWallsBrakeTheFrontThroughTheirViscousStress) {
   CaseSettings settings = testing::ci_settings(32);
   settings.extra_overrides = martin_moyce_free_slip();
   const CaseRun free_slip = run_martin_moyce(testing::source_dir(), settings);
+  settings.extra_overrides = {"fluid.viscosity=0"};
+  const CaseRun held = run_martin_moyce(testing::source_dir(), settings);
   RecordProperty("front_speed_free_slip", std::to_string(free_slip.measure("front_speed")));
-  EXPECT_LT(ci_run().measure("front_speed"), free_slip.measure("front_speed") - 0.03);
+  RecordProperty("front_speed_held_first_row", std::to_string(held.measure("front_speed")));
+  const double speed = ci_run().measure("front_speed");
+  EXPECT_LT(speed, free_slip.measure("front_speed") - 0.03);
   EXPECT_LT(ci_run().measure("front_error"), free_slip.measure("front_error"));
+  EXPECT_GT(speed, held.measure("front_speed") + 0.3);
 }
 
 }  // namespace
