@@ -176,6 +176,7 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
     write_file_atomically(dir / "stats.csv", stats.csv());
     write_outputs(f);
     summary.frames = f;
+    summary.particles = sim.state().particles.size();
     summary.substeps += report.substeps;
     if (config.output.checkpoint_every > 0 && f % config.output.checkpoint_every == 0) {
       summary.last_checkpoint = write_checkpoint(dir, sim, summary.substeps);

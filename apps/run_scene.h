@@ -32,7 +32,7 @@ struct RunSummary {
   int interrupted = 0;     // the signal that stopped the run early (SIGINT, SIGTERM), else 0
   std::filesystem::path last_checkpoint;  // the newest checkpoint written, if any
   long substeps = 0;
-  std::size_t particles = 0;
+  std::size_t particles = 0;  // after the last frame written (sources and drains change it)
   double wall_s = 0.0;
   std::array<double, static_cast<int>(Stage::kCount)> stage_ms{};
 };

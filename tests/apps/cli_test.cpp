@@ -594,6 +594,25 @@ TEST_F(CliTest, QuietSilencesStderrOnSuccess) {
   EXPECT_EQ(r.err, "");
 }
 
+// The closing line counts the particles after the last frame: a scene with a source starts
+// empty and ends with what stats.csv's last row has (it once repeated the starting 0).
+TEST_F(CliTest, DoneLineCountsTheParticlesAfterTheLastFrame) {
+  const fs::path out = work_ / "jet";
+  const Result r = tide({"run", std::string(TIDE_SOURCE_DIR) + "/configs/jet_fill.yaml",
+                         "--frames", "5", "--out", out.string(), "--set", "domain.resolution=[50,50]",
+                         "--set", "output.particle_format=none"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Csv stats = read_csv(out / "stats.csv");
+  const int column = stats.column("particles");
+  ASSERT_GE(column, 0);
+  ASSERT_EQ(stats.rows.size(), 6u);
+  EXPECT_EQ(stats.rows.front()[column], "0");
+  const std::string last = stats.rows.back()[column];
+  EXPECT_NE(last, "0");
+  EXPECT_TRUE(contains(r.err, "done: 5 frames, ")) << r.err;
+  EXPECT_TRUE(contains(r.err, " substeps, " + last + " particles")) << "last row " << last << ": " << r.err;
+}
+
 // ---------------------------------------------------------------------------------------------
 // --out is a path, taken literally
 
