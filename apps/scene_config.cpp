@@ -586,6 +586,10 @@ Collider read_collider_entry(const Field& f, ShapeBudget& budget) {
       sf.fail("wall_law on a collider (the law of the wall needs a wall's distance and direction)",
               "free or no; wall_law is for the domain walls, boundary.<wall>.slip");
     c.material.slip = static_cast<SlipCondition>(read_choice(sf, kColliderSlipNames));
+    if (c.material.slip == SlipCondition::kNo && c.material.friction)
+      sf.fail("slip no with friction " + format_double(*c.material.friction) +
+                  " (a no-slip surface has no friction law: the friction would be ignored)",
+              "either slip no or a friction (with slip free)");
   }
   return c;
 }
@@ -933,7 +937,9 @@ std::vector<KeySpec> build_key_specs() {
                    return m ? format_double(*m) : std::string("~");
                  }});
     s.push_back({"boundary." + wall + ".slip", "one of: " + join(kSlipNames), "-",
-                 "free: the friction law; no: no-slip (the tangential velocity is removed); "
+                 "free: the friction law; no: no-slip, u = 0 on the wall (a viscous fluid: "
+                 "the viscosity stage's wall stress; an inviscid one: the tangential velocity "
+                 "of the faces beside the wall is removed; no friction on that wall); "
                  "wall_law: the wall stress of Spalding's law of the wall for a smooth wall "
                  "(needs fluid.viscosity > 0) at the " + wall + " wall.",
                  [w](const Field& f, SceneConfig& c, ReadState& state) {
@@ -1266,6 +1272,12 @@ void finish(SceneConfig& config, const ReadState& state) {
   // its wall; with boundary.friction .inf the viscosity solve makes every wall no-slip, which
   // would count the wall's stress twice.
   for (std::size_t w = 0; w < 4; ++w) {
+    if (config.walls[w].slip == SlipCondition::kNo && config.walls[w].friction)
+      state.wall_slip[w]->fail(
+          "slip no with boundary." + kWallNames[w] + ".friction " +
+              format_double(*config.walls[w].friction) +
+              " (a no-slip wall has no friction law: the friction would be ignored)",
+          "either slip no or a friction on that wall (with slip free)");
     if (config.walls[w].slip != SlipCondition::kWallLaw) continue;
     const Field& at = *state.wall_slip[w];
     if (!(config.step.viscosity > 0.0))

@@ -605,6 +605,10 @@ TEST_F(SceneConfigTest, BadShapes) {
                "colliders[0].slip", "expected one of: free, no");
   expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, slip: wall_law}\n", 2,
                "colliders[0].slip", "wall_law is for the domain walls");
+  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, friction: 2, slip: no}\n",
+               2, "colliders[0].slip", "the friction would be ignored");
+  expect_error("boundary:\n  bottom: {slip: no, friction: 2}\n", 2, "boundary.bottom.slip",
+               "the friction would be ignored");
   expect_error("fluid: {viscosity: 0}\nboundary:\n  bottom: {slip: wall_law}\n", 3,
                "boundary.bottom.slip", "expected fluid.viscosity > 0");
   expect_error("fluid: {viscosity: 1e-3}\nboundary:\n  bottom: {slip: wall_law, friction: 0.5}\n",
