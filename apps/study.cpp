@@ -282,18 +282,14 @@ std::string fmt(double v) {
   return s.str();
 }
 
-// Rows not dominated in (wall time, error) within their case: no other row is at least as
-// cheap and as accurate and better in one.
+// A run with a physical model of its own (extra overrides), listed but never on the case's
+// Pareto front (pareto_front; apps/study_plots.py draws it the same way).
+bool model_variant(const Row& r) { return !r.settings.extra_overrides.empty(); }
+
 std::vector<bool> pareto(const std::vector<const Row*>& rows) {
-  std::vector<bool> front(rows.size(), true);
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t j = 0; j < rows.size() && front[i]; ++j) {
-      const CaseRun &a = rows[i]->run, &b = rows[j]->run;
-      if (j != i && b.wall_seconds <= a.wall_seconds && b.error <= a.error &&
-          (b.wall_seconds < a.wall_seconds || b.error < a.error))
-        front[i] = false;
-    }
-  return front;
+  std::vector<StudyPoint> points;
+  for (const Row* r : rows) points.push_back({r->run.wall_seconds, r->run.error, model_variant(*r)});
+  return pareto_front(points);
 }
 
 void write_csv(const std::filesystem::path& file, const std::vector<Row>& rows,
@@ -347,8 +343,9 @@ void write_markdown(const std::filesystem::path& file, const std::vector<StudyCa
                     const std::vector<Row>& rows, bool quick) {
   std::ofstream out(file.string() + ".tmp");
   out << "# tide study" << (quick ? " (--quick)" : "") << "\n\n"
-      << "One row per run; `pareto` marks the runs no other run of the case beats in both wall "
-         "time and error. Wall seconds are the simulation (or projection) alone, on a shared "
+      << "One row per run; `pareto` marks the runs of the case's own model that no other such "
+         "run beats in both wall time and error (`other model`: a run with a physical model of "
+         "its own, the `overrides` column of study.csv, never on the front). Wall seconds are the simulation (or projection) alone, on a shared "
          "machine: compare within one study.\n";
   for (const StudyCase& c : cases) {
     std::vector<const Row*> mine;
@@ -369,7 +366,7 @@ void write_markdown(const std::filesystem::path& file, const std::vector<StudyCa
           << std::setprecision(3) << r.run.error << std::defaultfloat << " | ";
       for (std::size_t k = 0; k < r.run.measures.size(); ++k)
         out << (k ? ", " : "") << r.run.measures[k].first << " " << fmt(r.run.measures[k].second);
-      out << " | " << (front[i] ? "yes" : "") << " |\n";
+      out << " | " << (front[i] ? "yes" : (model_variant(r) ? "other model" : "")) << " |\n";
     }
     // Fitted orders over each resolution sweep.
     std::map<std::string, std::vector<const Row*>> by_sweep;
@@ -453,6 +450,20 @@ void run_study(const StudyOptions& options, std::ostream& log) {
   if (std::system(command.c_str()) != 0)
     log << "study: the plots failed (needs python3 with numpy and matplotlib: apt-get install "
            "python3-matplotlib); study.csv and study.md are written\n";
+}
+
+std::vector<bool> pareto_front(const std::vector<StudyPoint>& runs) {
+  std::vector<bool> front(runs.size(), true);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    front[i] = !runs[i].other_model;
+    for (std::size_t j = 0; j < runs.size() && front[i]; ++j) {
+      const StudyPoint &a = runs[i], &b = runs[j];
+      if (j != i && !b.other_model && b.wall_seconds <= a.wall_seconds && b.error <= a.error &&
+          (b.wall_seconds < a.wall_seconds || b.error < a.error))
+        front[i] = false;
+    }
+  }
+  return front;
 }
 
 }  // namespace tide

@@ -19,7 +19,7 @@ namespace tide {
 
 struct StudyOptions {
   std::vector<std::string> cases;  // empty: all (study_case_names())
-  bool quick = false;              // fewer and smaller runs: a few minutes on 2 cores
+  bool quick = false;              // fewer and smaller runs: about 2 minutes on 2 cores
   std::string out_dir = "out/study";
   std::string source_dir = ".";    // where configs/, tests/data/ and apps/study_plots.py are
   std::string python = "/usr/bin/python3";  // runs apps/study_plots.py; "" skips the plots
@@ -29,5 +29,16 @@ std::vector<std::string> study_case_names();
 
 // Runs the study; progress lines on `log`. Throws InputError for an unknown case name.
 void run_study(const StudyOptions& options, std::ostream& log);
+
+// One run of a case as the Pareto front sees it. other_model: the run has a physical model of
+// its own (the case's extra overrides: another wall model, no surface tension), so its error
+// answers another question than the case's settings do.
+struct StudyPoint {
+  double wall_seconds = 0.0, error = 0.0;
+  bool other_model = false;
+};
+// front[i]: run i is of the case's own model and no other such run is at least as cheap and as
+// accurate and better in one. Runs of other models are never on it and dominate nothing.
+std::vector<bool> pareto_front(const std::vector<StudyPoint>& runs);
 
 }  // namespace tide

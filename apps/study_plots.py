@@ -3,8 +3,10 @@
     /usr/bin/python3 apps/study_plots.py DIR
 It reads DIR/study.csv and DIR/series/run_N.csv and writes into DIR:
   study.png                    error against wall time of every case (one panel each, log-log),
-                               the Pareto front (runs no other run beats in both) as a line
-  pareto_CASE.png              the same panel alone, larger, with the runs labelled
+                               the Pareto front (runs of the case's own model that no other such
+                               run beats in both) as a line; runs with another physical model
+                               (the case's extra overrides) hollow, off the front
+  pareto_CASE.png              the same panel alone, larger, the front and other models labelled
   convergence.png              error against resolution for every resolution sweep, with the
                                least-squares order
   martin_moyce_curves.png      surge front and column height against T for the resolution sweep,
@@ -21,12 +23,14 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 SWEEP_MARKERS = {"resolution": "o", "resolution_pic": "o", "transfer": "s", "solver": "^",
                  "tolerance": "v", "cfl": "D", "threads": "P", "solver_tolerance": "^", "resolution_clamp": "*",
                  "reflection": "X", "resolution_reflection": "h", "cfl_reflection": "d",
-                 "transfer_reflection": "p", "free_slip": "<", "wall_law_floor": ">"}
+                 "transfer_reflection": "p", "free_slip": "<", "wall_law_floor": ">",
+                 "no_surface_tension": "8"}
 
 
 def read_rows(directory):
@@ -57,6 +61,8 @@ def run_label(r):
         return "%d free-slip" % r["resolution"]
     if sweep == "wall_law_floor":
         return "%d law-of-the-wall floor" % r["resolution"]
+    if sweep == "no_surface_tension":
+        return "%d no surface tension" % r["resolution"]
     if sweep == "solver":
         return r["pressure_solver"]
     if sweep == "tolerance":
@@ -70,7 +76,14 @@ def run_label(r):
     return sweep
 
 
+def is_model_variant(r):
+    """A run with a physical model of its own (the case's extra overrides), not a setting of the
+    case's model: drawn, but not a candidate for the case's Pareto front."""
+    return r.get("overrides", "") != ""
+
+
 def pareto(rows):
+    rows = [r for r in rows if not is_model_variant(r)]
     front = []
     for a in rows:
         dominated = any(b is not a and b["wall_s"] <= a["wall_s"] and b["error"] <= a["error"]
@@ -88,19 +101,29 @@ def pareto_panel(ax, case, rows, label_points):
     sweeps = sorted(set(r["sweep"] for r in rows))
     for sweep in sweeps:
         mine = [r for r in rows if r["sweep"] == sweep]
+        variant = all(is_model_variant(r) for r in mine)
         ax.scatter([max(r["wall_s"], 1e-4) for r in mine], [floor_error(r["error"]) for r in mine],
-                   marker=SWEEP_MARKERS.get(sweep, "o"), s=28, alpha=0.8, label=sweep)
+                   marker=SWEEP_MARKERS.get(sweep, "o"), s=28, alpha=0.8,
+                   label=sweep + (" (other model)" if variant else ""),
+                   **({"facecolors": "none", "edgecolors": "C7"} if variant else {}))
     front = pareto(rows)
     ax.plot([max(r["wall_s"], 1e-4) for r in front], [floor_error(r["error"]) for r in front],
             "k-", lw=1.2, alpha=0.7, label="Pareto front")
     ax.scatter([max(r["wall_s"], 1e-4) for r in front], [floor_error(r["error"]) for r in front],
                facecolors="none", edgecolors="k", s=90, lw=1.2)
     if label_points:
+        # The front and the other models labelled (the rest crowd the baseline; the legend names
+        # their sweep).
         for r in rows:
-            ax.annotate(run_label(r), (max(r["wall_s"], 1e-4), floor_error(r["error"])), fontsize=6,
-                        xytext=(3, 3), textcoords="offset points")
+            if r in front or is_model_variant(r):
+                ax.annotate(run_label(r), (max(r["wall_s"], 1e-4), floor_error(r["error"])),
+                            fontsize=6, xytext=(3, 3), textcoords="offset points")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    errors = [floor_error(r["error"]) for r in rows]
+    if errors and max(errors) < 10 * min(errors):  # within a decade: label the minor ticks too
+        ax.yaxis.set_minor_formatter(ticker.FormatStrFormatter("%.3g"))
+        ax.tick_params(axis="y", which="minor", labelsize=6)
     ax.set_xlabel("wall seconds")
     ax.set_ylabel("error")
     ax.set_title(case, fontsize=9)
@@ -144,15 +167,15 @@ def main(directory):
         axes[k // cols][k % cols].legend(fontsize=6, framealpha=0.5)  # points behind it stay visible
     for k in range(len(cases), nrows * cols):
         axes[k // cols][k % cols].axis("off")
-    fig.suptitle("tide study: error against wall time (Pareto front: no run is both faster and more accurate)")
+    fig.suptitle("tide study: error against wall time (Pareto front: no run of the case's model is both faster and more accurate)")
     fig.tight_layout()
     fig.savefig(os.path.join(directory, "study.png"), dpi=110)
     plt.close(fig)
 
     for case in cases:
-        fig, ax = plt.subplots(figsize=(7, 5))
+        fig, ax = plt.subplots(figsize=(9, 5))
         pareto_panel(ax, case, [r for r in rows if r["case"] == case], True)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
         fig.tight_layout()
         fig.savefig(os.path.join(directory, "pareto_%s.png" % case), dpi=110)
         plt.close(fig)
@@ -192,6 +215,9 @@ def main(directory):
         fig.tight_layout()
         fig.savefig(os.path.join(directory, "convergence.png"), dpi=110)
         plt.close(fig)
+    else:
+        print("study_plots: no resolution sweep with 3 or more sizes here (a --quick study runs 2 for most cases): "
+              "convergence.png not drawn", file=sys.stderr)
 
     # Martin & Moyce curves of the resolution sweeps: the case's no-slip walls (solid), the floor's
     # law of the wall (dashed) and the inviscid scene's free-slip walls (dash-dotted).

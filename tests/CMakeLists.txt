@@ -60,6 +60,7 @@ tide_test_executable(tide_apps_tests
   apps/frame_render_test.cpp
   apps/fluid_edits_test.cpp
   apps/bad_scene_table_test.cpp
+  apps/study_test.cpp
 )
 tide_test_executable(tide_scene_tests
   scenes/hydrostatic_test.cpp
