@@ -1035,7 +1035,8 @@ std::vector<KeySpec> build_key_specs() {
                "Solids besides the domain walls (invert: true makes a container). Static unless "
                "an entry moves: velocity [u, v] and angular_velocity w (counterclockwise) about "
                "rotation_center [x, y], or a keyframed path [[t, dx, dy, angle], ...]; friction "
-               "(default boundary.friction) and slip: free | no per collider.",
+               "(default boundary.friction) and slip: free | no per collider (slip: no takes no "
+               "friction).",
                [](const Field& f, SceneConfig& c, ReadState& st) {
                  c.colliders.clear();
                  if (f.node.IsNull()) return;
@@ -1521,7 +1522,8 @@ std::string scene_schema_text() {
          "                              offset and angle linear in between, held outside;\n"
          "                              instead of velocity / angular_velocity\n"
          "    friction: lambda          >= 0 or .inf; ~ (default) = boundary.friction\n"
-         "    slip: free | no           free: the friction law; no: no-slip (default free)\n"
+         "    slip: free | no           free: the friction law; no: no-slip, without a\n"
+         "                              friction (default free)\n"
          "  Beside the shape key of a sources entry (bounded shapes):\n"
          "    velocity: [u, v]          given to the particles inside every substep [m/s]\n"
          "    rate: q                   liquid volume emitted per second [m^2/s], or\n"
