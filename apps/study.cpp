@@ -292,21 +292,41 @@ std::vector<bool> pareto(const std::vector<const Row*>& rows) {
   return pareto_front(points);
 }
 
+// The front of each row's own case, row by row (study.csv's `pareto` column, which the plots
+// read rather than recompute).
+std::vector<bool> pareto_by_case(const std::vector<Row>& rows) {
+  std::vector<bool> marks(rows.size(), false);
+  std::vector<std::string> done;
+  for (const Row& first : rows) {
+    if (std::find(done.begin(), done.end(), first.case_name) != done.end()) continue;
+    done.push_back(first.case_name);
+    std::vector<const Row*> mine;
+    std::vector<std::size_t> at;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (rows[i].case_name == first.case_name) mine.push_back(&rows[i]), at.push_back(i);
+    const std::vector<bool> front = pareto(mine);
+    for (std::size_t k = 0; k < at.size(); ++k) marks[at[k]] = front[k];
+  }
+  return marks;
+}
+
 void write_csv(const std::filesystem::path& file, const std::vector<Row>& rows,
                const std::vector<std::string>& measures) {
   std::ofstream out(file.string() + ".tmp");
   out << "run,case,sweep,resolution,transfer,flip_ratio,pressure_solver,tolerance,min_surface_fraction,cfl,threads,seeding,"
-         "advection_reflection,overrides,wall_s,substeps,pressure_iterations,error";
+         "advection_reflection,overrides,wall_s,substeps,pressure_iterations,error,pareto";
   for (const std::string& m : measures) out << ',' << m;
   out << '\n';
-  for (const Row& r : rows) {
+  const std::vector<bool> front = pareto_by_case(rows);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
     const CaseSettings& s = r.settings;
     // The blend applies to flip only; pic and apic rows read 0, as the scene keys require.
     out << r.id << ',' << r.case_name << ',' << r.sweep << ',' << s.resolution << ',' << s.transfer << ','
         << (s.transfer == "flip" ? s.flip_ratio : 0.0) << ',' << s.pressure_solver << ',' << s.tolerance << ',' << s.min_surface_fraction << ',' << s.cfl << ','
         << s.threads << ',' << s.seeding << ',' << (s.advection_reflection ? 1 : 0) << ','
         << overrides_label(s) << ',' << fmt(r.run.wall_seconds) << ',' << r.run.substeps
-        << ',' << r.run.pressure_iterations << ',' << fmt(r.run.error);
+        << ',' << r.run.pressure_iterations << ',' << fmt(r.run.error) << ',' << (front[i] ? 1 : 0);
     for (const std::string& m : measures) {
       out << ',';
       for (const auto& [k, v] : r.run.measures)

@@ -19,7 +19,7 @@ namespace tide {
 
 struct StudyOptions {
   std::vector<std::string> cases;  // empty: all (study_case_names())
-  bool quick = false;              // fewer and smaller runs: about 2 minutes on 2 cores
+  bool quick = false;              // fewer and smaller runs: 35 s to 2 minutes on 2 cores
   std::string out_dir = "out/study";
   std::string source_dir = ".";    // where configs/, tests/data/ and apps/study_plots.py are
   std::string python = "/usr/bin/python3";  // runs apps/study_plots.py; "" skips the plots

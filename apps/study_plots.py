@@ -78,19 +78,13 @@ def run_label(r):
 
 def is_model_variant(r):
     """A run with a physical model of its own (the case's extra overrides), not a setting of the
-    case's model: drawn, but not a candidate for the case's Pareto front."""
+    case's model: drawn hollow; study.csv never puts it on the case's Pareto front."""
     return r.get("overrides", "") != ""
 
 
 def pareto(rows):
-    rows = [r for r in rows if not is_model_variant(r)]
-    front = []
-    for a in rows:
-        dominated = any(b is not a and b["wall_s"] <= a["wall_s"] and b["error"] <= a["error"]
-                        and (b["wall_s"] < a["wall_s"] or b["error"] < a["error"]) for b in rows)
-        if not dominated:
-            front.append(a)
-    return sorted(front, key=lambda r: r["wall_s"])
+    """The case's Pareto front as study.csv marks it (apps/study.cpp, pareto_front), by wall time."""
+    return sorted([r for r in rows if r.get("pareto") == "1"], key=lambda r: r["wall_s"])
 
 
 def floor_error(e):
@@ -111,15 +105,30 @@ def pareto_panel(ax, case, rows, label_points):
             "k-", lw=1.2, alpha=0.7, label="Pareto front")
     ax.scatter([max(r["wall_s"], 1e-4) for r in front], [floor_error(r["error"]) for r in front],
                facecolors="none", edgecolors="k", s=90, lw=1.2)
-    if label_points:
-        # The front and the other models labelled (the rest crowd the baseline; the legend names
-        # their sweep).
-        for r in rows:
-            if r in front or is_model_variant(r):
-                ax.annotate(run_label(r), (max(r["wall_s"], 1e-4), floor_error(r["error"])),
-                            fontsize=6, xytext=(3, 3), textcoords="offset points")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    if label_points:
+        # The front and the other models labelled (the rest crowd the baseline; the legend names
+        # their sweep), each label at the first of a few offsets that keeps it clear of the
+        # labels already placed, or left out.
+        ax.figure.canvas.draw()  # fixes the transform from data to pixels
+        placed = []
+        offsets = [(3, 3), (3, -9), (-3, 3), (-3, -9), (3, 12), (3, -18)]
+        for r in sorted(rows, key=lambda r: (r not in front, r["wall_s"])):
+            if r not in front and not is_model_variant(r):
+                continue
+            point = (max(r["wall_s"], 1e-4), floor_error(r["error"]))
+            px, py = ax.transData.transform(point) * 72.0 / ax.figure.dpi  # in points
+            text = run_label(r)
+            width = 3.4 * len(text) + 2  # points, at fontsize 6
+            for dx, dy in offsets:
+                x0 = px + dx if dx > 0 else px + dx - width
+                box = (x0, py + dy, x0 + width, py + dy + 8)
+                if all(box[2] < b[0] or box[0] > b[2] or box[3] < b[1] or box[1] > b[3] for b in placed):
+                    placed.append(box)
+                    ax.annotate(text, point, fontsize=6, xytext=(dx, dy), textcoords="offset points",
+                                ha="left" if dx > 0 else "right")
+                    break
     errors = [floor_error(r["error"]) for r in rows]
     if errors and max(errors) < 10 * min(errors):  # within a decade: label the minor ticks too
         ax.yaxis.set_minor_formatter(ticker.FormatStrFormatter("%.3g"))
@@ -153,6 +162,9 @@ def read_series(directory, run_id):
 
 def main(directory):
     rows = read_rows(directory)
+    if rows and "pareto" not in rows[0]:
+        print("study_plots: study.csv has no pareto column (an older tide wrote it): no Pareto "
+              "front drawn; rerun tide study", file=sys.stderr)
     cases = []
     for r in rows:
         if r["case"] not in cases:
@@ -216,8 +228,11 @@ def main(directory):
         fig.savefig(os.path.join(directory, "convergence.png"), dpi=110)
         plt.close(fig)
     else:
-        print("study_plots: no resolution sweep with 3 or more sizes here (a --quick study runs 2 for most cases): "
-              "convergence.png not drawn", file=sys.stderr)
+        stale = os.path.join(directory, "convergence.png")
+        if os.path.exists(stale):  # an earlier study's, in the same directory
+            os.remove(stale)
+        print("study_plots: convergence.png not drawn: no resolution sweep here has 3 or more "
+              "sizes (a --quick study gives 2 to most cases)", file=sys.stderr)
 
     # Martin & Moyce curves of the resolution sweeps: the case's no-slip walls (solid), the floor's
     # law of the wall (dashed) and the inviscid scene's free-slip walls (dash-dotted).

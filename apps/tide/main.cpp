@@ -134,7 +134,7 @@ options:
   --cases LIST            comma-separated, some of: martin_moyce, resting_pool, taylor_green,
                           taylor_green_inviscid, spin_down, poisson_free_surface,
                           poisson_solid, volume (default: all)
-  --quick                 fewer and smaller runs (every case: about 2 minutes on 2 cores)
+  --quick                 fewer and smaller runs (every case: 35 s to 2 minutes on 2 cores)
   --out DIR               output directory (default out/study)
   --source DIR            where configs/, tests/data/ and apps/study_plots.py are
                           (default: the working directory)

@@ -1033,6 +1033,15 @@ TEST_F(CliTest, StudyWritesItsCsvTablesAndPlots) {
     EXPECT_NE(std::find(ratios.begin(), ratios.end(), blend), ratios.end()) << blend;
   const std::string md = read_all(dir / "study.md");
   EXPECT_TRUE(contains(md, "| run | sweep |")) << md.substr(0, 400);
+  // The Pareto front: marked in study.csv (which the plots read) and in study.md alike.
+  const int pareto = csv.column("pareto");
+  ASSERT_GE(pareto, 0);
+  std::size_t on_front = 0, marked_in_md = 0;
+  for (const std::vector<std::string>& row : csv.rows) on_front += row[pareto] == "1";
+  for (const std::string& line : lines_of(md)) marked_in_md += line.ends_with(" | yes |");
+  EXPECT_GE(on_front, 1u);
+  EXPECT_LT(on_front, csv.rows.size());  // the sweep's slow, inaccurate runs are dominated
+  EXPECT_EQ(on_front, marked_in_md);
   // The plots need /usr/bin/python3 with matplotlib (`make deps` installs it).
   if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0) {
     for (const char* png : {"study.png", "pareto_taylor_green_inviscid.png"}) {
