@@ -283,7 +283,7 @@ std::string fmt(double v) {
 }
 
 // A run with a physical model of its own (extra overrides), listed but never on the case's
-// Pareto front (pareto_front; apps/study_plots.py draws it the same way).
+// Pareto front (pareto_front; apps/study_plots.py draws study.csv's pareto column).
 bool model_variant(const Row& r) { return !r.settings.extra_overrides.empty(); }
 
 std::vector<bool> pareto(const std::vector<const Row*>& rows) {

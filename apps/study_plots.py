@@ -7,8 +7,8 @@ It reads DIR/study.csv and DIR/series/run_N.csv and writes into DIR:
                                run beats in both) as a line; runs with another physical model
                                (the case's extra overrides) hollow, off the front
   pareto_CASE.png              the same panel alone, larger, the front and other models labelled
-  convergence.png              error against resolution for every resolution sweep, with the
-                               least-squares order
+  convergence.png              error against resolution for every resolution sweep of 3 or more
+                               sizes, with the least-squares order (removed when there is none)
   martin_moyce_curves.png      surge front and column height against T for the resolution sweep,
                                with the experiment's points
 Needs numpy and matplotlib (Debian: python3-matplotlib).
