@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <array>
 #include <vector>
 
 #include "core/parallel.h"
@@ -25,6 +26,10 @@ void apply_friction(const Grid& grid, const SolidGeometry& solids, double fricti
           (m.slip == SlipCondition::kFree && m.friction.value_or(friction) > 0.0);
   }
   if (!any) return;
+  // A viscous fluid's no-slip walls, once per call (not per face).
+  std::array<bool, kFirstCollider> viscous_wall{};
+  for (int wall = kWallLeft; wall <= kWallTop; ++wall)
+    viscous_wall[wall] = viscous && viscous_no_slip_wall(grid, solids, wall);
   std::vector<double> updated(near.size());
   parallel_for(near.size(), [&](std::size_t k) {
     const FaceId f = near[k].face;
@@ -32,9 +37,8 @@ void apply_friction(const Grid& grid, const SolidGeometry& solids, double fricti
     const double lambda = m.friction.value_or(friction);
     // Wall-law walls get their stress from apply_wall_law (solvers/wall_law.h) instead, and a
     // viscous fluid's no-slip walls from the viscosity stage.
-    const bool viscous_wall =
-        viscous && near[k].surface < kFirstCollider && viscous_no_slip_wall(grid, solids, near[k].surface);
-    if (m.slip == SlipCondition::kWallLaw || viscous_wall ||
+    const bool left_to_viscosity = near[k].surface < kFirstCollider && viscous_wall[near[k].surface];
+    if (m.slip == SlipCondition::kWallLaw || left_to_viscosity ||
         (m.slip == SlipCondition::kFree && !(lambda > 0.0))) {
       updated[k] = u[f];
       return;
