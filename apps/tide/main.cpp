@@ -240,6 +240,11 @@ int cmd_run(Args& args) {
       std::cout << kRunHelp;
       return 0;
     } else if (a == "--schema") {
+      // The schema is the same for every scene: a word beside it would be silently dropped.
+      for (std::size_t i = 1; i < args.words.size(); ++i)  // words[0] is "run"
+        if (args.words[i] != "--schema")
+          throw InputError("tide run --schema: takes no other argument ('" + args.words[i] +
+                           "'); it prints every key of every scene");
       std::cout << tide::scene_schema_text();
       return 0;
     } else if (a == "--resume") {

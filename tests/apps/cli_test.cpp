@@ -296,6 +296,18 @@ TEST_F(CliTest, RunSchemaListsEveryContractKey) {
     EXPECT_TRUE(contains(r.out, key)) << key << " missing from the schema";
 }
 
+TEST_F(CliTest, RunSchemaRefusesAWordItWouldIgnore) {
+  for (const std::vector<std::string>& words :
+       {std::vector<std::string>{"run", "--schema", "configs/dam_break.yaml"},
+        std::vector<std::string>{"run", "configs/dam_break.yaml", "--schema"},
+        std::vector<std::string>{"run", "--schema", "--frames", "3"}}) {
+    const Result r = tide(words);
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_TRUE(contains(r.err, "--schema: takes no other argument")) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad input: exit 2, one message naming the file, line and key
 
