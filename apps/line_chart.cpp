@@ -51,8 +51,122 @@ PixelRect chart_plot_area(const PixelRect& panel, int s) {
   return {left, top, std::max(left + 10, right), std::max(top + 10, bottom)};
 }
 
+namespace {
+
+// Calls f(x, y) for every point of the chart that is drawn, y as plotted (log10 on a log axis).
+template <class F>
+void for_each_point(const LineChart& chart, F&& f) {
+  for (const Series& series : chart.series)
+    for (std::size_t i = 0; i < series.x.size() && i < series.y.size(); ++i)
+      if (std::isfinite(series.x[i]) && usable(series.y[i], chart.log_y))
+        f(series.x[i], chart.log_y ? std::log10(series.y[i]) : series.y[i]);
+}
+
+// The y axis over [lo, hi] (plotted units): widened to whole tick steps (whole decades on a log
+// axis), with its ticks.
+void set_y_axis(ChartLayout& layout, double lo, double hi, bool log_y) {
+  layout.y_ticks.clear();
+  if (log_y) {
+    layout.y_lo = std::floor(lo);
+    layout.y_hi = std::ceil(hi);
+    layout.y_step = 0.0;
+    std::vector<double> ticks;
+    for (double v : decade_ticks(std::pow(10.0, layout.y_lo), std::pow(10.0, layout.y_hi)))
+      ticks.push_back(std::log10(v));
+    // At most about six labelled decades.
+    const std::size_t stride = std::max<std::size_t>(1, (ticks.size() + 5) / 6);
+    for (std::size_t k = 0; k < ticks.size(); k += stride) layout.y_ticks.push_back(ticks[k]);
+  } else {
+    const double step = nice_ticks(lo, hi, 5).step;
+    layout.y_step = step;
+    layout.y_lo = std::floor(lo / step + 1e-9) * step;
+    layout.y_hi = std::ceil(hi / step - 1e-9) * step;
+    layout.y_ticks = nice_ticks(layout.y_lo, layout.y_hi, 5).values;
+  }
+}
+
+}  // namespace
+
+ChartLayout layout_line_chart(const PixelRect& panel, const LineChart& chart, int s) {
+  ChartLayout layout;
+  layout.area = chart_plot_area(panel, s);
+  Range xr, yr;
+  for_each_point(chart, [&](double x, double y) {
+    xr.add(x);
+    yr.add(y);
+  });
+  if (!xr.valid()) return layout;
+  layout.has_data = true;
+  if (xr.hi == xr.lo) xr = {xr.lo - 1.0, xr.hi + 1.0};
+  if (yr.hi == yr.lo) {
+    const double pad = chart.log_y ? 1.0 : std::max(std::abs(yr.lo) * 0.1, 1e-12);
+    yr = {yr.lo - pad, yr.hi + pad};
+  }
+  const AxisTicks xt = nice_ticks(xr.lo, xr.hi, 6);
+  layout.x_lo = xr.lo;
+  layout.x_hi = xr.hi;
+  layout.x_step = xt.step;
+  layout.x_ticks = xt.values;
+  set_y_axis(layout, yr.lo, yr.hi, chart.log_y);
+
+  layout.has_legend = !chart.series.empty() && (chart.series.size() > 1 || !chart.series[0].name.empty());
+  if (!layout.has_legend) return layout;
+  int widest = 0;
+  for (const Series& series : chart.series) widest = std::max(widest, text_width(series.name, s));
+  const double w = widest + 14.0 * s, h = 2.0 * s + kLineHeight * s * chart.series.size();
+  const double m = 2.0 * s;
+  const PixelRect& a = layout.area;
+  // Top right, top left, bottom right, bottom left: the first that hides fewest wins.
+  const std::array<PixelRect, 4> corners{{{a.x1 - m - w, a.y0 + m, a.x1 - m, a.y0 + m + h},
+                                          {a.x0 + m, a.y0 + m, a.x0 + m + w, a.y0 + m + h},
+                                          {a.x1 - m - w, a.y1 - m - h, a.x1 - m, a.y1 - m},
+                                          {a.x0 + m, a.y1 - m - h, a.x0 + m + w, a.y1 - m}}};
+  auto hidden_by = [&](const PixelRect& box) {
+    std::size_t hidden = 0;
+    for_each_point(chart, [&](double x, double y) {
+      const double X = layout.px(x), Y = layout.py(y);
+      hidden += X >= box.x0 && X <= box.x1 && Y >= box.y0 && Y <= box.y1;
+    });
+    return hidden;
+  };
+  auto choose_corner = [&] {
+    layout.legend_hidden = std::numeric_limits<std::size_t>::max();
+    for (const PixelRect& candidate : corners) {
+      const std::size_t hidden = hidden_by(candidate);
+      if (hidden < layout.legend_hidden) {
+        layout.legend_hidden = hidden;
+        layout.legend = candidate;
+      }
+    }
+  };
+  choose_corner();
+  if (layout.legend_hidden == 0) return layout;
+  // Every corner covers data: raise the top of the y axis until the highest point under a top
+  // corner's columns lies a margin below that corner's box (the corner that needs less), as long
+  // as the data keep at least half the height.
+  const double below = a.y1 - (corners[0].y1 + m);  // pixels left under a top corner's box
+  double needed_hi = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 2; ++k) {
+    double top = -std::numeric_limits<double>::infinity();
+    for_each_point(chart, [&](double x, double y) {
+      const double X = layout.px(x);
+      if (X >= corners[k].x0 && X <= corners[k].x1) top = std::max(top, y);
+    });
+    if (!std::isfinite(top)) continue;  // no point under that corner (it hid none then)
+    // py(top) = a.y1 - below  <=>  hi = lo + (top - lo) * height / below
+    needed_hi = std::min(needed_hi, layout.y_lo + (top - layout.y_lo) * a.height() / below);
+  }
+  if (!(below > 0.0) || !std::isfinite(needed_hi) ||
+      needed_hi > layout.y_lo + 2.0 * (layout.y_hi - layout.y_lo))
+    return layout;
+  set_y_axis(layout, layout.y_lo, std::max(layout.y_hi, needed_hi), chart.log_y);
+  choose_corner();
+  return layout;
+}
+
 void draw_line_chart(Image& image, const PixelRect& panel, const LineChart& chart, int s) {
-  const PixelRect area = chart_plot_area(panel, s);
+  const ChartLayout layout = layout_line_chart(panel, chart, s);
+  const PixelRect& area = layout.area;
   // Title centred on the axes, y label reading upwards at the left, x label below.
   draw_text(image, static_cast<int>(0.5 * (area.x0 + area.x1) - 0.5 * text_width(chart.title, s)),
             static_cast<int>(panel.y0 + 4 * s), chart.title, kInkColour, s);
@@ -62,63 +176,28 @@ void draw_line_chart(Image& image, const PixelRect& panel, const LineChart& char
   draw_text(image,
             static_cast<int>(0.5 * (area.x0 + area.x1) - 0.5 * text_width(chart.x_label, s)),
             static_cast<int>(area.y1 + 3 * s + kLineHeight * s), chart.x_label, kInkColour, s);
-
-  Range xr, yr;
-  for (const Series& series : chart.series)
-    for (std::size_t i = 0; i < series.x.size() && i < series.y.size(); ++i)
-      if (std::isfinite(series.x[i]) && usable(series.y[i], chart.log_y)) {
-        xr.add(series.x[i]);
-        yr.add(chart.log_y ? std::log10(series.y[i]) : series.y[i]);
-      }
   stroke_rect(image, {area.x0 - 1, area.y0 - 1, area.x1 + 1, area.y1 + 1}, 1.0, kInkColour);
-  if (!xr.valid()) {
+  if (!layout.has_data) {
     const std::string none = "no data";
     draw_text(image, static_cast<int>(0.5 * (area.x0 + area.x1) - 0.5 * text_width(none, s)),
               static_cast<int>(0.5 * (area.y0 + area.y1)), none, kInkColour, s);
     return;
   }
-  if (xr.hi == xr.lo) xr = {xr.lo - 1.0, xr.hi + 1.0};
-  if (yr.hi == yr.lo) {
-    const double pad = chart.log_y ? 1.0 : std::max(std::abs(yr.lo) * 0.1, 1e-12);
-    yr = {yr.lo - pad, yr.hi + pad};
-  }
-  // Axis ranges: the data's, widened to whole tick steps on y (whole decades on a log axis).
-  const AxisTicks xt = nice_ticks(xr.lo, xr.hi, 6);
-  std::vector<double> y_ticks;
-  double y_step = 0.0;
-  if (chart.log_y) {
-    yr = {std::floor(yr.lo), std::ceil(yr.hi)};
-    for (double v : decade_ticks(std::pow(10.0, yr.lo), std::pow(10.0, yr.hi)))
-      y_ticks.push_back(std::log10(v));
-    // At most about six labelled decades.
-    const std::size_t stride = (y_ticks.size() + 5) / 6;
-    std::vector<double> kept;
-    for (std::size_t k = 0; k < y_ticks.size(); k += std::max<std::size_t>(1, stride))
-      kept.push_back(y_ticks[k]);
-    y_ticks = kept;
-  } else {
-    AxisTicks yt = nice_ticks(yr.lo, yr.hi, 5);
-    y_step = yt.step;
-    yr = {std::floor(yr.lo / y_step + 1e-9) * y_step, std::ceil(yr.hi / y_step - 1e-9) * y_step};
-    y_ticks = nice_ticks(yr.lo, yr.hi, 5).values;
-  }
-  auto px = [&](double x) { return area.x0 + (x - xr.lo) / (xr.hi - xr.lo) * area.width(); };
-  auto py = [&](double y) { return area.y1 - (y - yr.lo) / (yr.hi - yr.lo) * area.height(); };
 
-  for (double v : xt.values) {
-    const double x = px(v);
+  for (double v : layout.x_ticks) {
+    const double x = layout.px(v);
     fill_rect(image, {x - 0.5, area.y0, x + 0.5, area.y1}, kGridColour);
     fill_rect(image, {x - 0.5 * s, area.y1, x + 0.5 * s, area.y1 + 2 * s}, kInkColour);
-    const std::string label = tick_label(v, xt.step);
+    const std::string label = tick_label(v, layout.x_step);
     draw_text(image, static_cast<int>(x - 0.5 * text_width(label, s)),
               static_cast<int>(area.y1 + 3 * s), label, kInkColour, s);
   }
-  for (double v : y_ticks) {
-    const double y = py(v);
+  for (double v : layout.y_ticks) {
+    const double y = layout.py(v);
     fill_rect(image, {area.x0, y - 0.5, area.x1, y + 0.5}, kGridColour);
     fill_rect(image, {area.x0 - 2 * s, y - 0.5 * s, area.x0, y + 0.5 * s}, kInkColour);
     const std::string label = chart.log_y ? tick_label(std::pow(10.0, v), std::pow(10.0, v))
-                                          : tick_label(v, y_step);
+                                          : tick_label(v, layout.y_step);
     draw_text(image, static_cast<int>(area.x0 - 3 * s - text_width(label, s)),
               static_cast<int>(std::lround(y - 0.5 * kGlyphCapHeight * s)), label, kInkColour, s);
   }
@@ -136,41 +215,18 @@ void draw_line_chart(Image& image, const PixelRect& panel, const LineChart& char
         flush();
         continue;
       }
-      run.emplace_back(px(series.x[i]), py(chart.log_y ? std::log10(series.y[i]) : series.y[i]));
+      run.emplace_back(layout.px(series.x[i]),
+                       layout.py(chart.log_y ? std::log10(series.y[i]) : series.y[i]));
     }
     flush();
   }
 
-  // Legend on a translucent white box, in the corner of the axes that hides the fewest points.
-  if (!chart.series.empty() && (chart.series.size() > 1 || !chart.series[0].name.empty())) {
-    int widest = 0;
-    for (const Series& series : chart.series) widest = std::max(widest, text_width(series.name, s));
-    const double line = kLineHeight * s;
-    const double w = widest + 14.0 * s, h = 2.0 * s + line * chart.series.size();
-    const double m = 2.0 * s;
-    const std::array<PixelRect, 4> corners{{{area.x1 - m - w, area.y0 + m, area.x1 - m, area.y0 + m + h},
-                                            {area.x0 + m, area.y0 + m, area.x0 + m + w, area.y0 + m + h},
-                                            {area.x1 - m - w, area.y1 - m - h, area.x1 - m, area.y1 - m},
-                                            {area.x0 + m, area.y1 - m - h, area.x0 + m + w, area.y1 - m}}};
-    PixelRect box = corners[0];
-    std::size_t fewest = std::numeric_limits<std::size_t>::max();
-    for (const PixelRect& candidate : corners) {
-      std::size_t hidden = 0;
-      for (const Series& series : chart.series)
-        for (std::size_t i = 0; i < series.x.size() && i < series.y.size(); ++i) {
-          if (!std::isfinite(series.x[i]) || !usable(series.y[i], chart.log_y)) continue;
-          const double x = px(series.x[i]);
-          const double y = py(chart.log_y ? std::log10(series.y[i]) : series.y[i]);
-          hidden += x >= candidate.x0 && x <= candidate.x1 && y >= candidate.y0 && y <= candidate.y1;
-        }
-      if (hidden < fewest) {
-        fewest = hidden;
-        box = candidate;
-      }
-    }
+  // Legend on a translucent white box.
+  if (layout.has_legend) {
+    const PixelRect& box = layout.legend;
     fill_rect(image, box, Rgba{255, 255, 255, 220});
     for (std::size_t k = 0; k < chart.series.size(); ++k) {
-      const double y = box.y0 + 2.0 * s + line * k;
+      const double y = box.y0 + 2.0 * s + kLineHeight * s * k;
       fill_rect(image, {box.x0 + 2.0 * s, y + 2.0 * s, box.x0 + 10.0 * s, y + 5.0 * s},
                 chart.series[k].colour);
       draw_text(image, static_cast<int>(box.x0 + 12.0 * s), static_cast<int>(y),

@@ -31,6 +31,25 @@ Rgba series_colour(int k);
 // Where the data go inside a panel (the axes' box), given the text scale.
 PixelRect chart_plot_area(const PixelRect& panel, int text_scale);
 
+// Where everything of a chart goes in its panel: the axes' box, the axis ranges and ticks (on a
+// log axis in decades, log10 of the values) and the legend's box. The legend takes the corner
+// of the axes that hides the fewest points; when every corner hides some, the y range is raised
+// (to at most twice the data's span) until a top corner is clear of them.
+struct ChartLayout {
+  PixelRect area;
+  bool has_data = false;  // false: no finite point (nothing below is set)
+  double x_lo = 0.0, x_hi = 1.0, y_lo = 0.0, y_hi = 1.0;
+  double x_step = 0.0, y_step = 0.0;  // y_step 0 on a log axis
+  std::vector<double> x_ticks, y_ticks;
+  bool has_legend = false;
+  PixelRect legend;
+  std::size_t legend_hidden = 0;  // points the legend covers
+
+  double px(double x) const { return area.x0 + (x - x_lo) / (x_hi - x_lo) * area.width(); }
+  double py(double y) const { return area.y1 - (y - y_lo) / (y_hi - y_lo) * area.height(); }
+};
+ChartLayout layout_line_chart(const PixelRect& panel, const LineChart& chart, int text_scale);
+
 // Draws `chart` into `panel` of `image`. An empty chart (no finite point) says so in the panel.
 void draw_line_chart(Image& image, const PixelRect& panel, const LineChart& chart, int text_scale);
 

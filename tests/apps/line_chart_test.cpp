@@ -1,0 +1,122 @@
+// The layout of `tide plot`'s line charts (apps/line_chart.h): the legend never covers a point
+// when a corner of the axes is free, and when none is, the y axis is raised until a top corner
+// is; every point stays inside the axes; the y axis covers the data from whole ticks or decades.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "apps/line_chart.h"
+
+namespace tide {
+namespace {
+
+constexpr PixelRect kPanel{0.0, 0.0, 600.0, 360.0};
+constexpr int kScale = 1;
+
+// Points under the layout's legend box, and points outside its axes, counted by brute force.
+struct Coverage {
+  int under_legend = 0, outside = 0;
+};
+Coverage coverage(const ChartLayout& layout, const LineChart& chart) {
+  Coverage c;
+  for (const Series& s : chart.series)
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const double y = chart.log_y ? std::log10(s.y[i]) : s.y[i];
+      const double X = layout.px(s.x[i]), Y = layout.py(y);
+      const PixelRect& b = layout.legend;
+      c.under_legend += X >= b.x0 && X <= b.x1 && Y >= b.y0 && Y <= b.y1;
+      const PixelRect& a = layout.area;
+      c.outside += X < a.x0 - 1e-9 || X > a.x1 + 1e-9 || Y < a.y0 - 1e-9 || Y > a.y1 + 1e-9;
+    }
+  return c;
+}
+
+// n series of uniform noise in [lo, hi] over x in [0, 8], as the per-stage timings look.
+LineChart noisy_chart(int n, double lo, double hi, bool log_y, unsigned seed) {
+  LineChart chart{"stages", "t", "ms", {}, log_y};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(lo, hi);
+  for (int k = 0; k < n; ++k) {
+    Series s{"series " + std::to_string(k), {}, {}, series_colour(k)};
+    for (int i = 0; i <= 400; ++i) {
+      s.x.push_back(0.02 * i);
+      s.y.push_back(log_y ? std::pow(10.0, u(rng)) : u(rng));
+    }
+    chart.series.push_back(s);
+  }
+  return chart;
+}
+
+TEST(LineChartLayout, DataInEveryCornerRaiseTheAxisUntilTheLegendCoversNone) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const LineChart chart = noisy_chart(8, 0.0, 10.0, false, seed);
+    const ChartLayout layout = layout_line_chart(kPanel, chart, kScale);
+    ASSERT_TRUE(layout.has_data && layout.has_legend);
+    const Coverage c = coverage(layout, chart);
+    EXPECT_EQ(c.under_legend, 0) << "seed " << seed;
+    EXPECT_EQ(static_cast<std::size_t>(c.under_legend), layout.legend_hidden);
+    EXPECT_EQ(c.outside, 0);
+    // Raised (the noise reaches 10 in every corner), on a whole tick, and the data keep at least
+    // half the axis.
+    EXPECT_GT(layout.y_hi, 10.0);
+    EXPECT_NEAR(layout.y_hi / layout.y_step, std::round(layout.y_hi / layout.y_step), 1e-9);
+    EXPECT_LE(layout.y_hi - layout.y_lo, 2.0 * 10.0 + layout.y_step);
+    EXPECT_LE(layout.legend.y1, layout.area.y0 + 0.5 * layout.area.height());  // a top corner
+  }
+}
+
+TEST(LineChartLayout, AFreeCornerTakesTheLegendAndLeavesTheAxisAtTheData) {
+  // A decaying curve: the top right is empty.
+  LineChart chart{"energy", "t", "J", {}};
+  for (int k = 0; k < 3; ++k) {
+    Series s{"curve " + std::to_string(k), {}, {}, series_colour(k)};
+    for (int i = 0; i <= 200; ++i) {
+      s.x.push_back(0.04 * i);
+      s.y.push_back((1.0 + 0.1 * k) * std::exp(-0.04 * i));
+    }
+    chart.series.push_back(s);
+  }
+  const ChartLayout layout = layout_line_chart(kPanel, chart, kScale);
+  EXPECT_EQ(layout.legend_hidden, 0u);
+  EXPECT_EQ(coverage(layout, chart).under_legend, 0);
+  EXPECT_GT(layout.legend.x0, layout.area.x0 + 0.5 * layout.area.width());  // right
+  EXPECT_LT(layout.legend.y1, layout.area.y0 + 0.5 * layout.area.height());  // top
+  // The data's range, widened to whole ticks only: [0, 1.2] in steps of 0.2.
+  EXPECT_DOUBLE_EQ(layout.y_lo, 0.0);
+  EXPECT_NEAR(layout.y_hi, 1.2, 1e-12);
+}
+
+TEST(LineChartLayout, ALogAxisIsRaisedByWholeDecades) {
+  const LineChart chart = noisy_chart(6, -7.0, -6.0, true, 4);  // values in [1e-7, 1e-6]
+  const ChartLayout layout = layout_line_chart(kPanel, chart, kScale);
+  EXPECT_EQ(coverage(layout, chart).under_legend, 0);
+  EXPECT_EQ(coverage(layout, chart).outside, 0);
+  EXPECT_DOUBLE_EQ(layout.y_lo, -7.0);
+  EXPECT_GT(layout.y_hi, -6.0);
+  EXPECT_DOUBLE_EQ(layout.y_hi, std::round(layout.y_hi));
+}
+
+TEST(LineChartLayout, ALegendTooTallToClearIsPlacedWhereItHidesFewest) {
+  // Twenty series of noise: clearing a top corner would take more than twice the data's span,
+  // so the axis stays at the data and the legend covers some points, the fewest of any corner.
+  const LineChart chart = noisy_chart(20, 0.0, 1.0, false, 5);
+  const ChartLayout layout = layout_line_chart(kPanel, chart, kScale);
+  EXPECT_NEAR(layout.y_hi, 1.0, 1e-12);
+  EXPECT_GT(layout.legend_hidden, 0u);
+  EXPECT_EQ(static_cast<std::size_t>(coverage(layout, chart).under_legend), layout.legend_hidden);
+}
+
+TEST(LineChartLayout, AChartWithoutFinitePointsHasNoData) {
+  LineChart chart{"none", "t", "y", {{"a", {0.0, 1.0}, {NAN, INFINITY}, series_colour(0)}}};
+  EXPECT_FALSE(layout_line_chart(kPanel, chart, kScale).has_data);
+  chart.log_y = true;
+  chart.series[0].y = {0.0, -1.0};  // not drawable on a log axis
+  EXPECT_FALSE(layout_line_chart(kPanel, chart, kScale).has_data);
+}
+
+}  // namespace
+}  // namespace tide
