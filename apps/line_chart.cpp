@@ -111,11 +111,15 @@ ChartLayout layout_line_chart(const PixelRect& panel, const LineChart& chart, in
 
   layout.has_legend = !chart.series.empty() && (chart.series.size() > 1 || !chart.series[0].name.empty());
   if (!layout.has_legend) return layout;
-  int widest = 0;
-  for (const Series& series : chart.series) widest = std::max(widest, text_width(series.name, s));
-  const double w = widest + 14.0 * s, h = 2.0 * s + kLineHeight * s * chart.series.size();
-  const double m = 2.0 * s;
   const PixelRect& a = layout.area;
+  const double lines = static_cast<double>(chart.series.size());
+  int ls = s;
+  while (ls > 1 && (2.0 + kLineHeight * lines) * ls > 0.4 * a.height()) --ls;
+  layout.legend_scale = ls;
+  int widest = 0;
+  for (const Series& series : chart.series) widest = std::max(widest, text_width(series.name, ls));
+  const double w = widest + 14.0 * ls, h = (2.0 + kLineHeight * lines) * ls;
+  const double m = 2.0 * s;
   // Top right, top left, bottom right, bottom left: the first that hides fewest wins.
   const std::array<PixelRect, 4> corners{{{a.x1 - m - w, a.y0 + m, a.x1 - m, a.y0 + m + h},
                                           {a.x0 + m, a.y0 + m, a.x0 + m + w, a.y0 + m + h},
@@ -224,13 +228,14 @@ void draw_line_chart(Image& image, const PixelRect& panel, const LineChart& char
   // Legend on a translucent white box.
   if (layout.has_legend) {
     const PixelRect& box = layout.legend;
+    const int ls = layout.legend_scale;
     fill_rect(image, box, Rgba{255, 255, 255, 220});
     for (std::size_t k = 0; k < chart.series.size(); ++k) {
-      const double y = box.y0 + 2.0 * s + kLineHeight * s * k;
-      fill_rect(image, {box.x0 + 2.0 * s, y + 2.0 * s, box.x0 + 10.0 * s, y + 5.0 * s},
+      const double y = box.y0 + 2.0 * ls + kLineHeight * ls * static_cast<double>(k);
+      fill_rect(image, {box.x0 + 2.0 * ls, y + 2.0 * ls, box.x0 + 10.0 * ls, y + 5.0 * ls},
                 chart.series[k].colour);
-      draw_text(image, static_cast<int>(box.x0 + 12.0 * s), static_cast<int>(y),
-                chart.series[k].name, kInkColour, s);
+      draw_text(image, static_cast<int>(box.x0 + 12.0 * ls), static_cast<int>(y),
+                chart.series[k].name, kInkColour, ls);
     }
   }
 }

@@ -34,7 +34,8 @@ PixelRect chart_plot_area(const PixelRect& panel, int text_scale);
 // Where everything of a chart goes in its panel: the axes' box, the axis ranges and ticks (on a
 // log axis in decades, log10 of the values) and the legend's box. The legend takes the corner
 // of the axes that hides the fewest points; when every corner hides some, the y range is raised
-// (to at most twice the data's span) until a top corner is clear of them.
+// (to at most twice the data's span) until a top corner is clear of them. The legend's text is
+// drawn smaller than the chart's (down to scale 1) where it would take over 40% of the height.
 struct ChartLayout {
   PixelRect area;
   bool has_data = false;  // false: no finite point (nothing below is set)
@@ -43,6 +44,7 @@ struct ChartLayout {
   std::vector<double> x_ticks, y_ticks;
   bool has_legend = false;
   PixelRect legend;
+  int legend_scale = 1;           // the legend's text scale
   std::size_t legend_hidden = 0;  // points the legend covers
 
   double px(double x) const { return area.x0 + (x - x_lo) / (x_hi - x_lo) * area.width(); }

@@ -110,6 +110,21 @@ TEST(LineChartLayout, ALegendTooTallToClearIsPlacedWhereItHidesFewest) {
   EXPECT_EQ(static_cast<std::size_t>(coverage(layout, chart).under_legend), layout.legend_hidden);
 }
 
+TEST(LineChartLayout, ALegendTallerThanFortyPercentOfTheAxesIsSetInSmallerText) {
+  const LineChart chart = noisy_chart(8, 0.0, 10.0, false, 6);
+  // A large panel keeps the chart's text scale for the legend.
+  const ChartLayout roomy = layout_line_chart({0.0, 0.0, 1600.0, 1200.0}, chart, 2);
+  EXPECT_EQ(roomy.legend_scale, 2);
+  // tide plot's panel at --width 1000 (text scale 2): eight lines at scale 2 would take 87% of
+  // the axes' height; scale 1 is the smallest (43% here), and the raised axis clears it.
+  const ChartLayout small = layout_line_chart({0.0, 0.0, 500.0, 300.0}, chart, 2);
+  EXPECT_GT(2 * small.legend.height(), 0.4 * small.area.height());
+  EXPECT_EQ(small.legend_scale, 1);
+  EXPECT_DOUBLE_EQ(small.legend.height(), 2.0 + 8 * 11.0);  // 8 lines of 11 px at scale 1
+  EXPECT_EQ(coverage(small, chart).under_legend, 0);
+  EXPECT_GT(small.y_hi, 10.0);
+}
+
 TEST(LineChartLayout, AChartWithoutFinitePointsHasNoData) {
   LineChart chart{"none", "t", "y", {{"a", {0.0, 1.0}, {NAN, INFINITY}, series_colour(0)}}};
   EXPECT_FALSE(layout_line_chart(kPanel, chart, kScale).has_data);
