@@ -69,6 +69,18 @@ TEST(LineChartLayout, DataInEveryCornerRaiseTheAxisUntilTheLegendCoversNone) {
   }
 }
 
+TEST(LineChartLayout, DataBelowZeroAreClearedToo) {
+  // Data from below zero: a coarser tick step after the raise can lower the axis' bottom, which
+  // lifts the data in the picture a little; rounding the top up to a whole tick has left room
+  // for it (400 bottoms in [-20, 0] were checked once; none came back under the legend).
+  for (double lo : {-3.0, -0.7, -12.0}) {
+    const LineChart chart = noisy_chart(8, lo, 10.0, false, 7);
+    const ChartLayout layout = layout_line_chart(kPanel, chart, kScale);
+    EXPECT_EQ(coverage(layout, chart).under_legend, 0) << lo;
+    EXPECT_EQ(coverage(layout, chart).outside, 0) << lo;
+  }
+}
+
 TEST(LineChartLayout, AFreeCornerTakesTheLegendAndLeavesTheAxisAtTheData) {
   // A decaying curve: the top right is empty.
   LineChart chart{"energy", "t", "J", {}};
