@@ -1,7 +1,9 @@
 #pragma once
 // One picture of the fluid: particles as antialiased discs coloured by a scalar through a
 // perceptual colour map, colliders filled, the domain outlined, a colour bar with its quantity
-// and unit, and the simulated time and frame number in the top-left corner. Drawn by Tide's own
+// and unit, and the simulated time and frame number in the top-left corner (the top-right one
+// when fewer particles lie under it there and the picture is wide enough for the two to lie
+// apart). Drawn by Tide's own
 // rasteriser (apps/raster.h); `tide run --render png` and `tide view` show the same picture.
 
 #include <span>

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 #include "apps/axis_ticks.h"
@@ -149,6 +150,42 @@ TEST_F(RenderFrame, TimeAndFrameLabelInTheTopLeftCorner) {
       if (p.image.at(x, y) == kInkColour) ++ink;
   // "t = 1.250 s   frame 75": 15 glyphs of about 12 inked cells, 2 x 2 px each.
   EXPECT_GT(ink, 15 * 8 * 4);
+}
+
+// Ink of the label's text in the domain's top strip, left and right halves.
+std::pair<int, int> top_strip_ink(const Picture& p) {
+  int left = 0, right = 0;
+  const double mid = 0.5 * (p.layout.domain.x0 + p.layout.domain.x1);
+  for (int y = static_cast<int>(p.layout.domain.y0) + 2; y < p.layout.domain.y0 + 30; ++y)
+    for (int x = static_cast<int>(p.layout.domain.x0) + 2; x < p.layout.domain.x1 - 2; ++x)
+      if (p.image.at(x, y) == kInkColour) (x < mid ? left : right) += 1;
+  return {left, right};
+}
+
+TEST_F(RenderFrame, TheLabelMovesToTheTopRightWhenSprayFillsTheTopLeft) {
+  EXPECT_EQ(top_strip_ink(render(800)).second, 0);  // nothing under either corner: left
+  // Spray in the top-left corner (under the label's box), none in the top right.
+  add_block(Vec2(0.0, 0.9), Vec2(0.4, 1.0), 0.02, 1.0, positions_, values_);
+  const auto [left, right] = top_strip_ink(render(800));
+  EXPECT_EQ(left, 0);
+  EXPECT_GT(right, 15 * 8 * 4);
+  // Spray in both corners, more on the right: back to the left.
+  add_block(Vec2(1.3, 0.9), Vec2(2.0, 1.0), 0.02, 1.0, positions_, values_);
+  const auto [left2, right2] = top_strip_ink(render(800));
+  EXPECT_GT(left2, 15 * 8 * 4);
+  EXPECT_EQ(right2, 0);
+}
+
+TEST_F(RenderFrame, ANarrowPictureKeepsTheLabelTopLeft) {
+  // At 300 px the label takes most of the domain's width: a box moved right would still cover
+  // the middle, so it stays where readers look for it.
+  add_block(Vec2(0.0, 0.9), Vec2(0.4, 1.0), 0.02, 1.0, positions_, values_);
+  const Picture p = render(300);
+  int ink_left_edge = 0;
+  for (int y = static_cast<int>(p.layout.domain.y0) + 2; y < p.layout.domain.y0 + 15; ++y)
+    for (int x = static_cast<int>(p.layout.domain.x0) + 2; x < p.layout.domain.x0 + 30; ++x)
+      ink_left_edge += p.image.at(x, y) == kInkColour;
+  EXPECT_GT(ink_left_edge, 10);
 }
 
 TEST_F(RenderFrame, SmallPicturesStillShowEveryBlock) {
