@@ -93,7 +93,8 @@ Runs the scene once per thread count without writing output and prints milliseco
 substep of each stage, the total, and speed-ups against the first thread count.
 
 options:
-  --threads LIST          comma-separated thread counts (default 1,2)
+  --threads LIST          comma-separated thread counts, each >= 1 (default 1,2; unlike
+                          tide run, no 0: a comparison names its counts)
   --frames N              frames per run (default: time.frames of the scene)
   --set KEY=VALUE         override a scene key (repeatable)
   --json FILE             also write the results as JSON
@@ -536,6 +537,9 @@ int main(int argc, char** argv) {
     if (cmd == "plot") return cmd_plot(args);
     if (cmd == "study") return cmd_study(args);
     if (cmd == "view") return cmd_view(args);
+    if ((cmd == "solvers" || cmd == "grids") && !args.done())
+      throw InputError("tide " + cmd + ": takes no argument ('" + args.peek() +
+                       "'); it lists every " + (cmd == "solvers" ? "linear solver" : "grid type"));
     if (cmd == "solvers") {
       // One line each: name, summary, and the parameters (scene keys solver.*.NAME.PARAMETER)
       // with their defaults.

@@ -367,6 +367,12 @@ TEST_F(CliTest, MisspeltFlagGetsTheNearestOne) {
   expect_bad_input(tide({"study", "--quik"}), {"did you mean '--quick'?"});
 }
 
+TEST_F(CliTest, SolversAndGridsRefuseAnArgument) {
+  expect_bad_input(tide({"solvers", "--bogus"}), {"tide solvers: takes no argument ('--bogus')"});
+  expect_bad_input(tide({"solvers", "extra"}), {"tide solvers: takes no argument ('extra')"});
+  expect_bad_input(tide({"grids", "--bogus"}), {"tide grids: takes no argument ('--bogus')"});
+}
+
 TEST_F(CliTest, GridsSaysWhichTypesAreNotImplementedYet) {
   const Result r = tide({"grids"});
   ASSERT_EQ(r.status, 0) << r.err;
