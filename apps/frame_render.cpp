@@ -12,6 +12,9 @@ namespace {
 
 // Room reserved for the colour bar's tick labels: six glyphs ("-12.5", "1e-06").
 int tick_label_width(int scale) { return kGlyphAdvance * 6 * scale; }
+// From the bar's edge: the tick mark's length, and where its label starts (a clear gap after
+// the mark, which would otherwise read as a minus sign).
+constexpr double kTickLength = 3.0, kTickLabelOffset = 6.0;
 
 }  // namespace
 
@@ -22,9 +25,9 @@ FrameLayout frame_layout(const Box2& domain, int width) {
   const int s = l.text_scale;
   const double margin = 8.0 * s;
   const double bar_width = 8.0 * s;
-  // gap, bar, tick, labels, gap, rotated unit label, margin
-  const double column =
-      margin + bar_width + 4.0 * s + tick_label_width(s) + 2.0 * s + kLineHeight * s + margin;
+  // gap, bar, tick and gap, labels, gap, rotated unit label, margin
+  const double column = margin + bar_width + kTickLabelOffset * s + tick_label_width(s) + 2.0 * s +
+                        kLineHeight * s + margin;
   const double dw = std::max(16.0, width - margin - column);
   const Vec2 size = domain.size();
   const double dh = std::round(dw * size.y() / std::max(size.x(), 1e-300));
@@ -48,16 +51,19 @@ void draw_colour_bar(Image& image, const FrameLayout& l, const ColourScale& scal
     fill_rect(image, {bar.x0, bar.y0 + k, bar.x1, bar.y0 + k + 1}, colour_at(scale.map, t));
   }
   stroke_rect(image, {bar.x0 - 1, bar.y0 - 1, bar.x1 + 1, bar.y1 + 1}, 1.0, kInkColour);
-  const AxisTicks ticks = nice_ticks(scale.min, scale.max, 5);
+  // About five ticks, fewer on a short bar (a wide, low domain): 1.5 lines of text apart.
+  const int target =
+      std::clamp(static_cast<int>(std::lround(bar.height() / (1.5 * kLineHeight * s))), 2, 5);
+  const AxisTicks ticks = nice_ticks(scale.min, scale.max, target);
   for (double v : ticks.values) {
     const double y = bar.y1 - (v - scale.min) / (scale.max - scale.min) * bar.height();
-    fill_rect(image, {bar.x1, y - 0.5 * s, bar.x1 + 3.0 * s, y + 0.5 * s}, kInkColour);
-    draw_text(image, static_cast<int>(bar.x1 + 4.0 * s),
+    fill_rect(image, {bar.x1, y - 0.5 * s, bar.x1 + kTickLength * s, y + 0.5 * s}, kInkColour);
+    draw_text(image, static_cast<int>(bar.x1 + kTickLabelOffset * s),
               static_cast<int>(std::lround(y - 0.5 * kGlyphCapHeight * s)),
               tick_label(v, ticks.step), kInkColour, s);
   }
   // The quantity and unit, reading upwards, centred on the bar.
-  const int label_x = static_cast<int>(bar.x1 + 6.0 * s + tick_label_width(s));
+  const int label_x = static_cast<int>(bar.x1 + (kTickLabelOffset + 2.0) * s + tick_label_width(s));
   const int label_y = static_cast<int>(
       std::lround(0.5 * (bar.y0 + bar.y1) + 0.5 * text_width(scale.label, s)));
   draw_text(image, label_x, label_y, scale.label, kInkColour, s, TextDirection::kUp);

@@ -95,10 +95,12 @@ TEST_F(RenderFrame, SizeFollowsWidthAndDomainAspect) {
 
 TEST_F(RenderFrame, FluidColourWhereParticlesAreBackgroundElsewhere) {
   const Picture p = render(800);
-  // Inside the blocks the discs overlap: exactly the map's colour of their value.
-  EXPECT_EQ(p.at_world(0.4, 0.4), kViridisLow);
-  EXPECT_EQ(p.at_world(0.25, 0.55), kViridisLow);
-  EXPECT_EQ(p.at_world(1.35, 0.65), kViridisHigh);
+  // At a particle's centre its disc covers the pixel whole: exactly the map's colour of its
+  // value (between centres, where antialiased edges of same-coloured discs meet, a pixel can be
+  // a few levels off, depending on where the pixel grid falls).
+  EXPECT_EQ(p.at_world(0.405, 0.405), kViridisLow);
+  EXPECT_EQ(p.at_world(0.255, 0.555), kViridisLow);
+  EXPECT_EQ(p.at_world(1.355, 0.655), kViridisHigh);
   // Away from particles and solids: the domain's background; outside the domain: the page.
   EXPECT_EQ(p.at_world(1.0, 0.3), kDomainColour);
   EXPECT_EQ(p.at_world(0.4, 0.8), kDomainColour);
@@ -140,6 +142,38 @@ TEST_F(RenderFrame, ColourBarRunsThroughTheMapWithTicks) {
     for (int xx = static_cast<int>(bar.x1) + 1; xx < p.image.width; ++xx)
       if (p.image.at(xx, y) == kInkColour) ++ink;
   EXPECT_GT(ink, 200);
+}
+
+// Tick marks of the colour bar: rows of ink just right of the bar, as runs (one per tick).
+int colour_bar_ticks(const Image& image, const PixelRect& bar) {
+  int ticks = 0;
+  bool in_run = false;
+  for (int y = static_cast<int>(bar.y0) - 3; y < bar.y1 + 3; ++y) {
+    const bool ink = image.at(static_cast<int>(bar.x1) + 2, y) == kInkColour;
+    ticks += ink && !in_run;
+    in_run = ink;
+  }
+  return ticks;
+}
+
+TEST_F(RenderFrame, ColourBarTicksStandApartFromTheirLabelsAndThinOutOnAShortBar) {
+  // A wide, low domain (as the wave maker's 6 m x 1 m tank) makes a short bar.
+  domain_ = Box2{Vec2(0.0, 0.0), Vec2(6.0, 1.0)};
+  const Picture low = render(800);
+  const PixelRect& bar = low.layout.colour_bar;
+  const int s = low.layout.text_scale;
+  const int ticks = colour_bar_ticks(low.image, bar);
+  EXPECT_GE(ticks, 2);
+  EXPECT_LE(ticks, 3);  // 0..3 in five ticks would be 20 px apart at 2 px per glyph row
+  // Between the end of each mark (3 px per scale step) and its label, a blank gap of at least
+  // two columns: no ink there on any row of the bar's height.
+  for (int x = static_cast<int>(bar.x1) + 3 * s + 1; x < bar.x1 + 5 * s; ++x)
+    for (int y = static_cast<int>(bar.y0) - 10; y < bar.y1 + 10; ++y)
+      EXPECT_NE(low.image.at(x, y), kInkColour) << x << ", " << y;
+  // The square-ish fixture's bar keeps its four ticks (0, 1, 2, 3).
+  domain_ = Box2{Vec2(0.0, 0.0), Vec2(2.0, 1.0)};
+  const Picture tall = render(800);
+  EXPECT_EQ(colour_bar_ticks(tall.image, tall.layout.colour_bar), 4);
 }
 
 TEST_F(RenderFrame, TimeAndFrameLabelInTheTopLeftCorner) {
@@ -191,8 +225,8 @@ TEST_F(RenderFrame, ANarrowPictureKeepsTheLabelTopLeft) {
 TEST_F(RenderFrame, SmallPicturesStillShowEveryBlock) {
   const Picture p = render(200);
   EXPECT_EQ(p.image.width, 200);
-  EXPECT_EQ(p.at_world(0.4, 0.4), kViridisLow);
-  EXPECT_EQ(p.at_world(1.35, 0.65), kViridisHigh);
+  EXPECT_EQ(p.at_world(0.405, 0.405), kViridisLow);
+  EXPECT_EQ(p.at_world(1.355, 0.655), kViridisHigh);
   EXPECT_EQ(p.at_world(1.0, 0.3), kDomainColour);
 }
 
@@ -203,8 +237,8 @@ TEST_F(RenderFrame, DivergingMapsGetADarkBackgroundSoThatZeroShows) {
                    .particle_radius = 0.0075,
                    .scale = ColourScale{ColourMap::kCoolWarm, -3.0, 3.0, "vorticity [1/s]"}};
   const Picture p{frame_layout(domain_, 800), render_frame(scene, 800), domain_};
-  EXPECT_EQ(p.at_world(0.4, 0.4), colour_at(ColourMap::kCoolWarm, 0.5));  // value 0
-  EXPECT_EQ(p.at_world(1.35, 0.65), colour_at(ColourMap::kCoolWarm, 1.0));
+  EXPECT_EQ(p.at_world(0.405, 0.405), colour_at(ColourMap::kCoolWarm, 0.5));  // value 0
+  EXPECT_EQ(p.at_world(1.355, 0.655), colour_at(ColourMap::kCoolWarm, 1.0));
   EXPECT_EQ(p.at_world(1.0, 0.3), kDarkDomainColour);
   EXPECT_GT(colour_distance(colour_at(ColourMap::kCoolWarm, 0.5), kDarkDomainColour), 300);
 }
