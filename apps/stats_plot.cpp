@@ -1,5 +1,6 @@
 #include "apps/stats_plot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <string_view>
@@ -57,8 +58,8 @@ std::map<std::string, std::vector<double>> read_stats_csv(const std::filesystem:
   return columns;
 }
 
-Image plot_stats(const std::map<std::string, std::vector<double>>& columns,
-                 const std::filesystem::path& source, int width) {
+std::vector<LineChart> stats_charts(const std::map<std::string, std::vector<double>>& columns,
+                                    const std::filesystem::path& source) {
   auto column = [&](const std::string& name) -> const std::vector<double>& {
     const auto it = columns.find(name);
     if (it == columns.end())
@@ -77,18 +78,30 @@ Image plot_stats(const std::map<std::string, std::vector<double>>& columns,
     if (!out.empty()) out[0] = NAN;
     return out;
   };
-  std::vector<double> total(n), drift(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    total[i] = ke[i] + pe[i];
-    drift[i] = volume.empty() || volume[0] == 0.0 ? NAN : 100.0 * (volume[i] / volume[0] - 1.0);
-  }
+  std::vector<double> total(n);
+  for (std::size_t i = 0; i < n; ++i) total[i] = ke[i] + pe[i];
+  // Sources and drains change the volume on purpose, and a scene that starts empty has no volume
+  // to compare with: the volume itself there, the drift from frame 0 otherwise.
+  auto any_nonzero = [&](const std::string& name) {
+    const auto it = columns.find(name);
+    return it != columns.end() &&
+           std::any_of(it->second.begin(), it->second.end(), [](double v) { return v != 0.0; });
+  };
+  const bool open_volume = volume.empty() || volume[0] == 0.0 ||
+                           any_nonzero("particles_emitted") || any_nonzero("particles_drained");
   const std::string t = "simulated time [s]";
   std::vector<LineChart> charts;
   charts.push_back({"Energy", t, "J/m",
                     {{"kinetic", time, ke, series_colour(0)},
                      {"potential", time, pe, series_colour(1)},
                      {"total", time, total, series_colour(2)}}});
-  charts.push_back({"Fluid volume drift", t, "% of frame 0", {{"", time, drift, series_colour(0)}}});
+  if (open_volume) {
+    charts.push_back({"Fluid volume", t, "m^2", {{"", time, volume, series_colour(0)}}});
+  } else {
+    std::vector<double> drift(n);
+    for (std::size_t i = 0; i < n; ++i) drift[i] = 100.0 * (volume[i] / volume[0] - 1.0);
+    charts.push_back({"Fluid volume drift", t, "% of frame 0", {{"", time, drift, series_colour(0)}}});
+  }
   charts.push_back({"Substeps per frame", t, "substeps",
                     {{"", time, after_first(column("substeps")), series_colour(0)}}});
   charts.push_back({"Pressure iterations per frame", t, "iterations",
@@ -113,6 +126,12 @@ Image plot_stats(const std::map<std::string, std::vector<double>>& columns,
                              series_colour(static_cast<int>(stages.series.size()))});
   }
   charts.push_back(stages);
+  return charts;
+}
+
+Image plot_stats(const std::map<std::string, std::vector<double>>& columns,
+                 const std::filesystem::path& source, int width) {
+  const std::vector<LineChart> charts = stats_charts(columns, source);
 
   const int s = std::max(1, static_cast<int>(std::lround(width / 600.0)));
   const int columns_per_row = 2, rows = 3;

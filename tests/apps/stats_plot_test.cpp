@@ -1,0 +1,68 @@
+// tide plot's panels (apps/stats_plot.h, stats_charts) from hand-made stats.csv columns: the
+// volume panel shows the drift from frame 0 for a closed run, and the volume itself where
+// sources or drains change it on purpose or the run starts empty (a drift from 0 is undefined).
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "apps/stats_plot.h"
+
+namespace tide {
+namespace {
+
+using Columns = std::map<std::string, std::vector<double>>;
+
+Columns three_frames(std::vector<double> volume) {
+  return {{"time", {0.0, 0.1, 0.2}},
+          {"kinetic_energy", {0.0, 1.0, 2.0}},
+          {"potential_energy", {3.0, 2.0, 1.0}},
+          {"fluid_volume", volume},
+          {"substeps", {0, 2, 3}},
+          {"pressure_iterations", {0, 10, 12}},
+          {"pressure_residual", {0.0, 1e-7, 2e-7}},
+          {"particles_emitted", {0, 0, 0}},
+          {"particles_drained", {0, 0, 0}}};
+}
+
+TEST(StatsCharts, AClosedRunShowsTheVolumeDriftInPercent) {
+  const std::vector<LineChart> charts = stats_charts(three_frames({0.5, 0.51, 0.49}), "s.csv");
+  ASSERT_EQ(charts.size(), 6u);
+  EXPECT_EQ(charts[1].title, "Fluid volume drift");
+  EXPECT_EQ(charts[1].y_label, "% of frame 0");
+  const std::vector<double>& y = charts[1].series.at(0).y;
+  EXPECT_DOUBLE_EQ(y[0], 0.0);
+  EXPECT_NEAR(y[1], 2.0, 1e-12);
+  EXPECT_NEAR(y[2], -2.0, 1e-12);
+}
+
+TEST(StatsCharts, SourcesDrainsOrAnEmptyStartShowTheVolumeItself) {
+  Columns emitting = three_frames({0.5, 0.6, 0.7});
+  emitting["particles_emitted"] = {0, 40, 40};
+  Columns draining = three_frames({0.5, 0.45, 0.4});
+  draining["particles_drained"] = {0, 0, 20};
+  const Columns filling = three_frames({0.0, 0.01, 0.02});  // jet_fill: empty at frame 0
+  for (const Columns& columns : {emitting, draining, filling}) {
+    const std::vector<LineChart> charts = stats_charts(columns, "s.csv");
+    EXPECT_EQ(charts[1].title, "Fluid volume");
+    EXPECT_EQ(charts[1].y_label, "m^2");
+    EXPECT_EQ(charts[1].series.at(0).y, columns.at("fluid_volume"));
+  }
+}
+
+TEST(StatsCharts, AMissingColumnIsNamed) {
+  Columns columns = three_frames({0.5, 0.5, 0.5});
+  columns.erase("fluid_volume");
+  try {
+    stats_charts(columns, "run/stats.csv");
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("run/stats.csv: no column 'fluid_volume'"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace tide
