@@ -85,6 +85,36 @@ void set_y_axis(ChartLayout& layout, double lo, double hi, bool log_y) {
   }
 }
 
+// Calls f(x, y) along every drawn line of the chart, in plotted units: each point, and between
+// two consecutive drawable points samples at most 2 px apart under `layout`, so that a segment
+// crossing a box between its ends is seen (a run of few frames has long segments).
+template <class F>
+void for_each_sample(const LineChart& chart, const ChartLayout& layout, F&& f) {
+  for (const Series& series : chart.series) {
+    bool have_previous = false;
+    double px0 = 0.0, py0 = 0.0;
+    for (std::size_t i = 0; i < series.x.size() && i < series.y.size(); ++i) {
+      if (!std::isfinite(series.x[i]) || !usable(series.y[i], chart.log_y)) {
+        have_previous = false;
+        continue;
+      }
+      const double x = series.x[i], y = chart.log_y ? std::log10(series.y[i]) : series.y[i];
+      if (have_previous) {
+        const double len = std::hypot(layout.px(x) - layout.px(px0), layout.py(y) - layout.py(py0));
+        const int pieces = static_cast<int>(std::min(1e4, std::ceil(len / 2.0)));
+        for (int k = 1; k < pieces; ++k) {
+          const double t = static_cast<double>(k) / pieces;
+          f(px0 + t * (x - px0), py0 + t * (y - py0));
+        }
+      }
+      f(x, y);
+      have_previous = true;
+      px0 = x;
+      py0 = y;
+    }
+  }
+}
+
 }  // namespace
 
 ChartLayout layout_line_chart(const PixelRect& panel, const LineChart& chart, int s) {
@@ -102,7 +132,17 @@ ChartLayout layout_line_chart(const PixelRect& panel, const LineChart& chart, in
     const double pad = chart.log_y ? 1.0 : std::max(std::abs(yr.lo) * 0.1, 1e-12);
     yr = {yr.lo - pad, yr.hi + pad};
   }
-  const AxisTicks xt = nice_ticks(xr.lo, xr.hi, 6);
+  // About six x ticks, fewer where their labels would run into each other (a short run's
+  // "0.05, 0.10, ..." at a large text scale).
+  AxisTicks xt = nice_ticks(xr.lo, xr.hi, 6);
+  for (int target = 5; target >= 2; --target) {
+    int widest = 0;
+    for (double v : xt.values) widest = std::max(widest, text_width(tick_label(v, xt.step), s));
+    if (static_cast<double>(widest + 4 * s) * static_cast<double>(xt.values.size()) <=
+        layout.area.width())
+      break;
+    xt = nice_ticks(xr.lo, xr.hi, target);
+  }
   layout.x_lo = xr.lo;
   layout.x_hi = xr.hi;
   layout.x_step = xt.step;
@@ -112,14 +152,23 @@ ChartLayout layout_line_chart(const PixelRect& panel, const LineChart& chart, in
   layout.has_legend = !chart.series.empty() && (chart.series.size() > 1 || !chart.series[0].name.empty());
   if (!layout.has_legend) return layout;
   const PixelRect& a = layout.area;
-  const double lines = static_cast<double>(chart.series.size());
+  const double m = 2.0 * s;
+  const std::size_t n = chart.series.size();
+  auto rows_for = [&](int columns) { return static_cast<double>((n + columns - 1) / columns); };
   int ls = s;
-  while (ls > 1 && (2.0 + kLineHeight * lines) * ls > 0.4 * a.height()) --ls;
+  while (ls > 1 && (2.0 + kLineHeight * rows_for(1)) * ls > 0.4 * a.height()) --ls;
   layout.legend_scale = ls;
   int widest = 0;
   for (const Series& series : chart.series) widest = std::max(widest, text_width(series.name, ls));
-  const double w = widest + 14.0 * ls, h = (2.0 + kLineHeight * lines) * ls;
-  const double m = 2.0 * s;
+  layout.legend_column_width = widest + 14.0 * ls;
+  // Still over 40% at the smallest text: two columns where they fit across the axes.
+  layout.legend_columns =
+      (2.0 + kLineHeight * rows_for(1)) * ls > 0.4 * a.height() && n > 1 &&
+              2.0 * layout.legend_column_width <= a.width() - 2.0 * m
+          ? 2
+          : 1;
+  const double w = layout.legend_column_width * layout.legend_columns,
+               h = (2.0 + kLineHeight * rows_for(layout.legend_columns)) * ls;
   // Top right, top left, bottom right, bottom left: the first that hides fewest wins.
   const std::array<PixelRect, 4> corners{{{a.x1 - m - w, a.y0 + m, a.x1 - m, a.y0 + m + h},
                                           {a.x0 + m, a.y0 + m, a.x0 + m + w, a.y0 + m + h},
@@ -127,7 +176,7 @@ ChartLayout layout_line_chart(const PixelRect& panel, const LineChart& chart, in
                                           {a.x0 + m, a.y1 - m - h, a.x0 + m + w, a.y1 - m}}};
   auto hidden_by = [&](const PixelRect& box) {
     std::size_t hidden = 0;
-    for_each_point(chart, [&](double x, double y) {
+    for_each_sample(chart, layout, [&](double x, double y) {
       const double X = layout.px(x), Y = layout.py(y);
       hidden += X >= box.x0 && X <= box.x1 && Y >= box.y0 && Y <= box.y1;
     });
@@ -152,7 +201,7 @@ ChartLayout layout_line_chart(const PixelRect& panel, const LineChart& chart, in
   double needed_hi = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 2; ++k) {
     double top = -std::numeric_limits<double>::infinity();
-    for_each_point(chart, [&](double x, double y) {
+    for_each_sample(chart, layout, [&](double x, double y) {
       const double X = layout.px(x);
       if (X >= corners[k].x0 && X <= corners[k].x1) top = std::max(top, y);
     });
@@ -230,12 +279,15 @@ void draw_line_chart(Image& image, const PixelRect& panel, const LineChart& char
     const PixelRect& box = layout.legend;
     const int ls = layout.legend_scale;
     fill_rect(image, box, Rgba{255, 255, 255, 220});
-    for (std::size_t k = 0; k < chart.series.size(); ++k) {
-      const double y = box.y0 + 2.0 * ls + kLineHeight * ls * static_cast<double>(k);
-      fill_rect(image, {box.x0 + 2.0 * ls, y + 2.0 * ls, box.x0 + 10.0 * ls, y + 5.0 * ls},
+    const std::size_t rows =
+        (chart.series.size() + layout.legend_columns - 1) / layout.legend_columns;
+    for (std::size_t k = 0; k < chart.series.size(); ++k) {  // column by column
+      const double x = box.x0 + layout.legend_column_width * static_cast<double>(k / rows);
+      const double y = box.y0 + 2.0 * ls + kLineHeight * ls * static_cast<double>(k % rows);
+      fill_rect(image, {x + 2.0 * ls, y + 2.0 * ls, x + 10.0 * ls, y + 5.0 * ls},
                 chart.series[k].colour);
-      draw_text(image, static_cast<int>(box.x0 + 12.0 * ls), static_cast<int>(y),
-                chart.series[k].name, kInkColour, ls);
+      draw_text(image, static_cast<int>(x + 12.0 * ls), static_cast<int>(y), chart.series[k].name,
+                kInkColour, ls);
     }
   }
 }

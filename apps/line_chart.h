@@ -33,9 +33,11 @@ PixelRect chart_plot_area(const PixelRect& panel, int text_scale);
 
 // Where everything of a chart goes in its panel: the axes' box, the axis ranges and ticks (on a
 // log axis in decades, log10 of the values) and the legend's box. The legend takes the corner
-// of the axes that hides the fewest points; when every corner hides some, the y range is raised
+// of the axes that hides the least of the lines (their points, and samples at most 2 px apart
+// between them); when every corner hides some, the y range is raised
 // (to at most twice the data's span) until a top corner is clear of them. The legend's text is
-// drawn smaller than the chart's (down to scale 1) where it would take over 40% of the height.
+// drawn smaller than the chart's (down to scale 1) where it would take over 40% of the height,
+// and in two columns where even that would (and two fit across the axes).
 struct ChartLayout {
   PixelRect area;
   bool has_data = false;  // false: no finite point (nothing below is set)
@@ -45,7 +47,9 @@ struct ChartLayout {
   bool has_legend = false;
   PixelRect legend;
   int legend_scale = 1;           // the legend's text scale
-  std::size_t legend_hidden = 0;  // points the legend covers
+  int legend_columns = 1;         // 2 when one column would still take over 40% of the height
+  double legend_column_width = 0.0;
+  std::size_t legend_hidden = 0;  // line samples the legend covers
 
   double px(double x) const { return area.x0 + (x - x_lo) / (x_hi - x_lo) * area.width(); }
   double py(double y) const { return area.y1 - (y - y_lo) / (y_hi - y_lo) * area.height(); }
