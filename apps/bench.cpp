@@ -188,7 +188,7 @@ void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostr
              std::to_string(totals->residual) + ", \"setup_ms\": " +
              std::to_string(totals->setup_ms) + ", \"solve_ms\": " +
              std::to_string(totals->solve_ms) + "}";
-      j += "}" + std::string(i + 1 < runs.size() ? "," : "") + "\n";
+      j += i + 1 < runs.size() ? "},\n" : "}\n";
     }
     j += "  ]\n}\n";
     write_file_atomically(*options.json, j);

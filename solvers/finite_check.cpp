@@ -49,7 +49,13 @@ std::string number(double v) {
   return text;
 }
 
-std::string point(const Vec2& x) { return "(" + number(x.x()) + ", " + number(x.y()) + ") m"; }
+std::string point(const Vec2& x) {
+  // One snprintf rather than "(" + std::string: GCC 12 warns (-Wrestrict) on that concatenation
+  // without cause (its bug 105329).
+  char text[80];
+  std::snprintf(text, sizeof(text), "(%.6g, %.6g) m", x.x(), x.y());
+  return text;
+}
 
 [[noreturn]] void fail(std::string_view stage, std::string_view name, double value,
                        const std::string& where) {
