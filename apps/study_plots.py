@@ -94,12 +94,18 @@ def floor_error(e):
 def pareto_panel(ax, case, rows, label_points):
     sweeps = sorted(set(r["sweep"] for r in rows))
     for sweep in sweeps:
-        mine = [r for r in rows if r["sweep"] == sweep]
-        variant = all(is_model_variant(r) for r in mine)
-        ax.scatter([max(r["wall_s"], 1e-4) for r in mine], [floor_error(r["error"]) for r in mine],
-                   marker=SWEEP_MARKERS.get(sweep, "o"), s=28, alpha=0.8,
-                   label=sweep + (" (other model)" if variant else ""),
-                   **({"facecolors": "none", "edgecolors": "C7"} if variant else {}))
+        in_sweep = [r for r in rows if r["sweep"] == sweep]
+        # A sweep run under more than one seeding (the resting pool's lattice and jittered
+        # pools, errors six decades apart) gets a legend entry per seeding.
+        seedings = sorted(set(r["seeding"] for r in in_sweep))
+        for seeding in seedings:
+            mine = [r for r in in_sweep if r["seeding"] == seeding]
+            variant = all(is_model_variant(r) for r in mine)
+            label = sweep + (", %s seeding" % seeding if len(seedings) > 1 else "")
+            ax.scatter([max(r["wall_s"], 1e-4) for r in mine], [floor_error(r["error"]) for r in mine],
+                       marker=SWEEP_MARKERS.get(sweep, "o"), s=28, alpha=0.8,
+                       label=label + (" (other model)" if variant else ""),
+                       **({"facecolors": "none", "edgecolors": "C7"} if variant else {}))
     front = pareto(rows)
     ax.plot([max(r["wall_s"], 1e-4) for r in front], [floor_error(r["error"]) for r in front],
             "k-", lw=1.2, alpha=0.7, label="Pareto front")
