@@ -273,7 +273,10 @@ std::size_t read_choice(const Field& f, const std::vector<std::string>& names) {
     const auto it = std::find(names.begin(), names.end(), f.node.Scalar());
     if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
   }
-  f.fail("got " + describe(f.node), "one of: " + join(names));
+  // A near miss ("mic" for "mic0") is named too, as for unknown keys.
+  const std::string near = f.node.IsScalar() ? closest_name(f.node.Scalar(), names) : std::string();
+  f.fail("got " + describe(f.node),
+         "one of: " + join(names) + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
 
 Vec2 read_vec2(const Field& f) {

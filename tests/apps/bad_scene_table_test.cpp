@@ -92,6 +92,9 @@ const std::vector<BadScene>& bad_scenes() {
       // Wrong types.
       {"grid_name", "domain:\n  grid: hex\n", 2, 9, "domain.grid",
        {"got 'hex'; expected one of: mac"}},
+      {"choice_near_miss", "solver:\n  pressure:\n    linear_solver: mic\n", 3, 20,
+       "solver.pressure.linear_solver",
+       {"got 'mic'; expected one of: cg, iccg, mic0", "(did you mean 'mic0'?)"}},
       {"density_word", "fluid:\n  density: heavy\n", 2, 12, "fluid.density",
        {"got 'heavy'; expected a number"}},
       {"density_quoted", "fluid:\n  density: \"1000\"\n", 2, 12, "fluid.density",

@@ -559,7 +559,7 @@ TEST_F(SceneConfigTest, ValuesOutOfRange) {
 
 TEST_F(SceneConfigTest, UnknownNames) {
   expect_error("method:\n  transfer: apic2\n", 2, "method.transfer",
-               "got 'apic2'; expected one of: pic, flip, apic");
+               "got 'apic2'; expected one of: pic, flip, apic (did you mean 'apic'?)");
   expect_error("domain:\n  grid: hexagonal\n", 2, "domain.grid", "expected one of: mac");
   const fs::path file = write("solver:\n  viscosity:\n    linear_solver: gauss_seidel\n");
   const std::string message = error_of(file);
