@@ -110,8 +110,11 @@ Image render_frame(const FrameScene& scene, int width) {
   std::snprintf(label, sizeof(label), "t = %.3f s   frame %d", scene.time, scene.frame);
   const double pad = 2.0 * s;
   const double box_w = 2 * pad + text_width(label, s), box_h = 2 * pad + kGlyphCapHeight * s;
-  // Top left, unless fewer particles lie under the top right (spray thrown into that corner);
-  // in a picture too narrow for the two boxes to lie apart, always the top left.
+  // Top left, unless fewer than half as many particles lie under the top right (spray thrown
+  // into that corner; the margin keeps a video's label from flipping sides with every frame of
+  // spray spread over both, as the double dam break's did at "fewer": 8 flips in 240 frames
+  // against 4 sustained ones); in a picture too narrow for the two boxes to lie apart, always
+  // the top left.
   const PixelRect left{l.domain.x0 + pad, l.domain.y0 + pad, l.domain.x0 + pad + box_w,
                        l.domain.y0 + pad + box_h};
   const PixelRect right{l.domain.x1 - pad - box_w, l.domain.y0 + pad, l.domain.x1 - pad,
@@ -123,7 +126,7 @@ Image render_frame(const FrameScene& scene, int width) {
     under_left += p.x() < left.x1 + radius_px;
     under_right += p.x() > right.x0 - radius_px;
   }
-  const PixelRect box = right.x0 > left.x1 && under_right < under_left ? right : left;
+  const PixelRect box = right.x0 > left.x1 && 2 * under_right < under_left ? right : left;
   fill_rect(image, box, Rgba{255, 255, 255, 200});
   draw_text(image, static_cast<int>(box.x0 + pad), static_cast<int>(box.y0 + pad), label,
             kInkColour, s);

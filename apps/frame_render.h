@@ -2,8 +2,8 @@
 // One picture of the fluid: particles as antialiased discs coloured by a scalar through a
 // perceptual colour map, colliders filled, the domain outlined, a colour bar with its quantity
 // and unit, and the simulated time and frame number in the top-left corner (the top-right one
-// when fewer particles lie under it there and the picture is wide enough for the two to lie
-// apart). Drawn by Tide's own
+// when fewer than half as many particles lie under it there and the picture is wide enough for
+// the two to lie apart). Drawn by Tide's own
 // rasteriser (apps/raster.h); `tide run --render png` and `tide view` show the same picture.
 
 #include <span>

@@ -203,11 +203,18 @@ TEST_F(RenderFrame, TheLabelMovesToTheTopRightWhenSprayFillsTheTopLeft) {
   const auto [left, right] = top_strip_ink(render(800));
   EXPECT_EQ(left, 0);
   EXPECT_GT(right, 15 * 8 * 4);
-  // Spray in both corners, more on the right: back to the left.
+  // Spray in both corners, more on the right: back to the left. (The right needs fewer than half
+  // the left's to take the label: equal spray stays left.)
   add_block(Vec2(1.3, 0.9), Vec2(2.0, 1.0), 0.02, 1.0, positions_, values_);
   const auto [left2, right2] = top_strip_ink(render(800));
   EXPECT_GT(left2, 15 * 8 * 4);
   EXPECT_EQ(right2, 0);
+}
+
+TEST_F(RenderFrame, TheLabelMovesOnlyForLessThanHalfTheSprayOnTheRight) {
+  add_block(Vec2(0.0, 0.9), Vec2(0.4, 1.0), 0.02, 1.0, positions_, values_);  // 100 on the left
+  add_block(Vec2(1.6, 0.9), Vec2(1.84, 1.0), 0.02, 1.0, positions_, values_);  // 60 on the right
+  EXPECT_EQ(top_strip_ink(render(800)).second, 0);  // 60 is not under half of 100: left
 }
 
 TEST_F(RenderFrame, ANarrowPictureKeepsTheLabelTopLeft) {
