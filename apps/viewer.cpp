@@ -265,6 +265,10 @@ void Viewer::draw_controls() {
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y));
   ImGui::Begin("Tide", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  // Widgets leave room for their labels: the longest, "viscosity [Pa s]" and "gravity [m/s^2]",
+  // lost their last character at ImGui's default width (65% of the panel).
+  ImGui::PushItemWidth(-ImGui::CalcTextSize("viscosity [Pa s]").x -
+                       2.0f * ImGui::GetStyle().ItemInnerSpacing.x);
 
   // Scene picker.
   const std::string current = scene_file_.filename().string();
@@ -378,6 +382,7 @@ void Viewer::draw_controls() {
       ImGui::EndTable();
     }
   }
+  ImGui::PopItemWidth();
   ImGui::End();
 }
 
