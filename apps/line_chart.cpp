@@ -53,13 +53,27 @@ PixelRect chart_plot_area(const PixelRect& panel, int s) {
 
 namespace {
 
-// Calls f(x, y) for every point of the chart that is drawn, y as plotted (log10 on a log axis).
+// Calls f(x, y, starts_line) for every point of `series` that is drawn, in order, y as plotted
+// (log10 on a log axis); starts_line is true at the first point and after every gap (a point
+// that cannot be drawn breaks the line).
+template <class F>
+void for_each_drawn(const Series& series, bool log_y, F&& f) {
+  bool starts_line = true;
+  for (std::size_t i = 0; i < series.x.size() && i < series.y.size(); ++i) {
+    if (!std::isfinite(series.x[i]) || !usable(series.y[i], log_y)) {
+      starts_line = true;
+      continue;
+    }
+    f(series.x[i], log_y ? std::log10(series.y[i]) : series.y[i], starts_line);
+    starts_line = false;
+  }
+}
+
+// Calls f(x, y) for every point of the chart that is drawn, y as plotted.
 template <class F>
 void for_each_point(const LineChart& chart, F&& f) {
   for (const Series& series : chart.series)
-    for (std::size_t i = 0; i < series.x.size() && i < series.y.size(); ++i)
-      if (std::isfinite(series.x[i]) && usable(series.y[i], chart.log_y))
-        f(series.x[i], chart.log_y ? std::log10(series.y[i]) : series.y[i]);
+    for_each_drawn(series, chart.log_y, [&](double x, double y, bool) { f(x, y); });
 }
 
 // The y axis over [lo, hi] (plotted units): widened to whole tick steps (whole decades on a log
@@ -91,15 +105,9 @@ void set_y_axis(ChartLayout& layout, double lo, double hi, bool log_y) {
 template <class F>
 void for_each_sample(const LineChart& chart, const ChartLayout& layout, F&& f) {
   for (const Series& series : chart.series) {
-    bool have_previous = false;
     double px0 = 0.0, py0 = 0.0;
-    for (std::size_t i = 0; i < series.x.size() && i < series.y.size(); ++i) {
-      if (!std::isfinite(series.x[i]) || !usable(series.y[i], chart.log_y)) {
-        have_previous = false;
-        continue;
-      }
-      const double x = series.x[i], y = chart.log_y ? std::log10(series.y[i]) : series.y[i];
-      if (have_previous) {
+    for_each_drawn(series, chart.log_y, [&](double x, double y, bool starts_line) {
+      if (!starts_line) {
         const double len = std::hypot(layout.px(x) - layout.px(px0), layout.py(y) - layout.py(py0));
         const int pieces = static_cast<int>(std::min(1e4, std::ceil(len / 2.0)));
         for (int k = 1; k < pieces; ++k) {
@@ -108,10 +116,9 @@ void for_each_sample(const LineChart& chart, const ChartLayout& layout, F&& f) {
         }
       }
       f(x, y);
-      have_previous = true;
       px0 = x;
       py0 = y;
-    }
+    });
   }
 }
 
@@ -263,14 +270,10 @@ void draw_line_chart(Image& image, const PixelRect& panel, const LineChart& char
       draw_polyline(image, run, std::max(1.25, 0.75 * s), series.colour);
       run.clear();
     };
-    for (std::size_t i = 0; i < series.x.size() && i < series.y.size(); ++i) {
-      if (!std::isfinite(series.x[i]) || !usable(series.y[i], chart.log_y)) {
-        flush();
-        continue;
-      }
-      run.emplace_back(layout.px(series.x[i]),
-                       layout.py(chart.log_y ? std::log10(series.y[i]) : series.y[i]));
-    }
+    for_each_drawn(series, chart.log_y, [&](double x, double y, bool starts_line) {
+      if (starts_line) flush();
+      run.emplace_back(layout.px(x), layout.py(y));
+    });
     flush();
   }
 
