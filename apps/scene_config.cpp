@@ -1353,9 +1353,10 @@ std::string read_file_text(const std::filesystem::path& file) {
   return text.str();
 }
 
-// Applies "dotted.key=VALUE" to the tree, creating intermediate maps; records the origin.
-void apply_override(const std::string& text, YAML::Node& root, Sources& sources) {
-  const std::string where = "--set " + text;
+// Applies "dotted.key=VALUE" to the tree, creating intermediate maps; records the origin
+// (`where`, the text messages name the override by).
+void apply_override(const std::string& text, const std::string& where, YAML::Node& root,
+                    Sources& sources) {
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos)
     throw InputError(where +
@@ -1412,12 +1413,14 @@ void apply_override(const std::string& text, YAML::Node& root, Sources& sources)
 }  // namespace
 
 SceneConfig load_scene_config(const std::filesystem::path& file,
-                              const std::vector<std::string>& overrides) {
-  return parse_scene_config(read_file_text(file), file, overrides);
+                              const std::vector<std::string>& overrides,
+                              const std::vector<std::string>& override_origins) {
+  return parse_scene_config(read_file_text(file), file, overrides, override_origins);
 }
 
 SceneConfig parse_scene_config(const std::string& text, const std::filesystem::path& file,
-                               const std::vector<std::string>& overrides) {
+                               const std::vector<std::string>& overrides,
+                               const std::vector<std::string>& override_origins) {
   Sources sources{file.string(), {}};
   YAML::Node root;
   try {
@@ -1429,7 +1432,11 @@ SceneConfig parse_scene_config(const std::string& text, const std::filesystem::p
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);  // an empty file: all defaults
   if (!root.IsMap()) root_field.fail("got " + describe(root), "a map of: " + join(child_keys("")));
 
-  for (const std::string& o : overrides) apply_override(o, root, sources);
+  for (std::size_t i = 0; i < overrides.size(); ++i) {
+    const bool named = i < override_origins.size() && !override_origins[i].empty();
+    apply_override(overrides[i], named ? override_origins[i] : "--set " + overrides[i], root,
+                   sources);
+  }
 
   SceneConfig config;
   config.source = file;

@@ -50,12 +50,16 @@ struct SceneConfig {
 
 // Reads `file`, then applies each override "dotted.key=VALUE" (VALUE in YAML syntax) in order.
 // Every problem throws InputError with one message naming the file, line and column, the key path
-// and what was expected (overrides name "--set KEY=VALUE" instead of a line).
+// and what was expected (overrides name "--set KEY=VALUE" instead of a line, or, where
+// `override_origins[i]` is given and not empty, that text: the command-line flag the user typed,
+// e.g. "--render jpg", for an override the flag stands for).
 SceneConfig load_scene_config(const std::filesystem::path& file,
-                              const std::vector<std::string>& overrides = {});
+                              const std::vector<std::string>& overrides = {},
+                              const std::vector<std::string>& override_origins = {});
 // The same for the text of a scene file; `file` only names it in messages (and in source).
 SceneConfig parse_scene_config(const std::string& text, const std::filesystem::path& file,
-                               const std::vector<std::string>& overrides = {});
+                               const std::vector<std::string>& overrides = {},
+                               const std::vector<std::string>& override_origins = {});
 
 // The fully resolved config (defaults and overrides applied) as YAML that load_scene_config
 // accepts and that resolves to the same SceneConfig.

@@ -230,7 +230,14 @@ struct Args {
 
 int cmd_run(Args& args) {
   std::optional<std::string> scene, resume;
-  std::vector<std::string> overrides, flag_overrides;
+  std::vector<std::string> overrides;
+  // The flags that stand for an override, and the text each was typed as (errors name the flag).
+  std::vector<std::string> flag_overrides, flag_origins;
+  auto flag_override = [&](const std::string& flag, const std::string& typed,
+                           const std::string& override_text) {
+    flag_overrides.push_back(override_text);
+    flag_origins.push_back(flag + " " + typed);
+  };
   std::vector<std::string> changing;  // flags that would change a resumed run
   bool force = false;
   tide::RunOptions options;
@@ -254,17 +261,22 @@ int cmd_run(Args& args) {
       force = true;
     } else if (a == "--out") {
       changing.push_back(a);
-      flag_overrides.push_back("output.dir=" + yaml_literal(args.take_value(a)));
+      const std::string v = args.take_value(a);
+      flag_override(a, v, "output.dir=" + yaml_literal(v));
     } else if (a == "--frames") {
-      flag_overrides.push_back("time.frames=" + std::to_string(parse_int(a, args.take_value(a), 1)));
+      const std::string v = args.take_value(a);
+      flag_override(a, v, "time.frames=" + std::to_string(parse_int(a, v, 1)));
     } else if (a == "--threads") {
-      flag_overrides.push_back("threads=" + std::to_string(parse_int(a, args.take_value(a), 0)));
+      const std::string v = args.take_value(a);
+      flag_override(a, v, "threads=" + std::to_string(parse_int(a, v, 0)));
     } else if (a == "--particle-format") {
       changing.push_back(a);
-      flag_overrides.push_back("output.particle_format=" + yaml_literal(args.take_value(a)));
+      const std::string v = args.take_value(a);
+      flag_override(a, v, "output.particle_format=" + yaml_literal(v));
     } else if (a == "--render") {
       changing.push_back(a);
-      flag_overrides.push_back("output.render=" + yaml_literal(args.take_value(a)));
+      const std::string v = args.take_value(a);
+      flag_override(a, v, "output.render=" + yaml_literal(v));
     } else if (a == "--video") {
       changing.push_back(a);
       options.video = args.take_value(a);
@@ -297,14 +309,16 @@ int cmd_run(Args& args) {
     scene = (std::filesystem::path(*resume) / "scene.yaml").string();
     if (!std::filesystem::is_regular_file(*scene))
       throw InputError("--resume " + *resume + ": not a run directory (no scene.yaml)");
-    flag_overrides.push_back("output.dir=" + yaml_literal(*resume));
+    flag_override("--resume", *resume, "output.dir=" + yaml_literal(*resume));
     options.output_mode = tide::OutputDirMode::kResume;
   } else if (force) {
     options.output_mode = tide::OutputDirMode::kForce;
   }
   if (!scene) throw InputError("tide run: missing SCENE.yaml (see tide run --help)");
+  std::vector<std::string> origins(overrides.size());  // --set's own: "--set KEY=VALUE"
   overrides.insert(overrides.end(), flag_overrides.begin(), flag_overrides.end());
-  tide::SceneConfig config = tide::load_scene_config(*scene, overrides);
+  origins.insert(origins.end(), flag_origins.begin(), flag_origins.end());
+  tide::SceneConfig config = tide::load_scene_config(*scene, overrides, origins);
   if (options.video) config.output.render = tide::RenderFormat::kPng;
   tide::RunSummary summary;
   try {

@@ -702,8 +702,17 @@ TEST_F(CliTest, RenderPngWritesEveryFrameAtTheConfiguredWidth) {
 }
 
 TEST_F(CliTest, RenderBadValuesExitTwoNamingTheKey) {
-  expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--render", "jpg"}),
-                   {"output.render", "png"});
+  // A flag's bad value is named as typed, beside the key it sets; not as a --set the user never
+  // wrote.
+  const Result render = tide({"run", kDamBreak, "--frames", "1", "--render", "jpg"});
+  expect_bad_input(render, {"--render jpg: output.render", "png"});
+  EXPECT_FALSE(contains(render.err, "--set")) << render.err;
+  const Result format = tide({"run", kDamBreak, "--frames", "1", "--particle-format", "ply"});
+  expect_bad_input(format, {"--particle-format ply: output.particle_format", "vtp"});
+  EXPECT_FALSE(contains(format.err, "--set")) << format.err;
+  // --set keeps its own wording.
+  expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--set", "output.render=jpg"}),
+                   {"--set output.render=jpg: output.render", "png"});
   expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--set", "output.render_width=10"}),
                    {"output.render_width", "[64, 8192]"});
   expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--set", "output.render_field=heat"}),
