@@ -133,6 +133,8 @@ ChartLayout layout_line_chart(const PixelRect& panel, const LineChart& chart, in
     yr.add(y);
   });
   if (!xr.valid()) return layout;
+  for (double x : {chart.x_from, chart.x_to})
+    if (std::isfinite(x)) xr.add(x);
   layout.has_data = true;
   if (xr.hi == xr.lo) xr = {xr.lo - 1.0, xr.hi + 1.0};
   if (yr.hi == yr.lo) {

@@ -2,6 +2,7 @@
 // Line charts drawn by Tide's rasteriser (for `tide plot`): axes with nice ticks and labels, a
 // title, one antialiased polyline per series and a legend. Linear or logarithmic y.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct LineChart {
   std::string y_label;
   std::vector<Series> series;
   bool log_y = false;
+  // The x range the axis spans at least, where finite (so that panels side by side share one
+  // axis though some have no point at the first x); otherwise the data's range.
+  double x_from = NAN, x_to = NAN;
 };
 
 // A qualitative palette (ten distinguishable colours) for series k.

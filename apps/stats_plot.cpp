@@ -126,6 +126,12 @@ std::vector<LineChart> stats_charts(const std::map<std::string, std::vector<doub
                              series_colour(static_cast<int>(stages.series.size()))});
   }
   charts.push_back(stages);
+  // Every panel over the run's whole time, frame 0 included where a panel has no point there.
+  if (n > 0)
+    for (LineChart& chart : charts) {
+      chart.x_from = time.front();
+      chart.x_to = time.back();
+    }
   return charts;
 }
 

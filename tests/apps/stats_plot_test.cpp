@@ -1,13 +1,16 @@
 // tide plot's panels (apps/stats_plot.h, stats_charts) from hand-made stats.csv columns: the
 // volume panel shows the drift from frame 0 for a closed run, and the volume itself where
-// sources or drains change it on purpose or the run starts empty (a drift from 0 is undefined).
+// sources or drains change it on purpose or the run starts empty (a drift from 0 is undefined);
+// every panel spans the same time.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "apps/line_chart.h"
 #include "apps/stats_plot.h"
 
 namespace tide {
@@ -49,6 +52,26 @@ TEST(StatsCharts, SourcesDrainsOrAnEmptyStartShowTheVolumeItself) {
     EXPECT_EQ(charts[1].title, "Fluid volume");
     EXPECT_EQ(charts[1].y_label, "m^2");
     EXPECT_EQ(charts[1].series.at(0).y, columns.at("fluid_volume"));
+  }
+}
+
+// Frame 0 has no substeps, solves or stage times (those panels have no point there): every
+// panel's x axis still spans the run from frame 0, as the energy's and the volume's do.
+TEST(StatsCharts, EveryPanelSharesTheRunsTimeAxis) {
+  Columns columns = three_frames({0.5, 0.51, 0.49});
+  columns["ms_pressure"] = {0.0, 3.0, 4.0};
+  const std::vector<LineChart> charts = stats_charts(columns, "s.csv");
+  ASSERT_EQ(charts.size(), 6u);
+  ASSERT_TRUE(std::isnan(charts[2].series.at(0).y[0]));  // substeps: none at frame 0
+  const PixelRect panel{0.0, 0.0, 600.0, 360.0};
+  const ChartLayout energy = layout_line_chart(panel, charts[0], 2);
+  EXPECT_DOUBLE_EQ(energy.x_lo, 0.0);
+  for (const LineChart& chart : charts) {
+    const ChartLayout layout = layout_line_chart(panel, chart, 2);
+    ASSERT_TRUE(layout.has_data) << chart.title;
+    EXPECT_DOUBLE_EQ(layout.x_lo, energy.x_lo) << chart.title;
+    EXPECT_DOUBLE_EQ(layout.x_hi, energy.x_hi) << chart.title;
+    EXPECT_EQ(layout.x_ticks, energy.x_ticks) << chart.title;
   }
 }
 
