@@ -62,11 +62,18 @@ void draw_colour_bar(Image& image, const FrameLayout& l, const ColourScale& scal
               static_cast<int>(std::lround(y - 0.5 * kGlyphCapHeight * s)),
               tick_label(v, ticks.step), kInkColour, s);
   }
-  // The quantity and unit, reading upwards, centred on the bar.
+  // The quantity and unit, reading upwards, centred on the bar; where the bar is shorter than
+  // the label (a wide, low domain) it may reach past the bar's ends but stays inside the
+  // picture, in smaller text if need be.
   const int label_x = static_cast<int>(bar.x1 + (kTickLabelOffset + 2.0) * s + tick_label_width(s));
-  const int label_y = static_cast<int>(
-      std::lround(0.5 * (bar.y0 + bar.y1) + 0.5 * text_width(scale.label, s)));
-  draw_text(image, label_x, label_y, scale.label, kInkColour, s, TextDirection::kUp);
+  const int room = l.height - 2;  // a pixel clear at the top and bottom
+  int label_scale = s;
+  while (label_scale > 1 && text_width(scale.label, label_scale) > room) --label_scale;
+  const int length = text_width(scale.label, label_scale);
+  const int centred =
+      static_cast<int>(std::lround(0.5 * (bar.y0 + bar.y1) + 0.5 * length));  // the baseline end
+  const int label_y = std::max(std::min(centred, l.height - 1), length + 1);
+  draw_text(image, label_x, label_y, scale.label, kInkColour, label_scale, TextDirection::kUp);
 }
 
 }  // namespace

@@ -176,6 +176,50 @@ TEST_F(RenderFrame, ColourBarTicksStandApartFromTheirLabelsAndThinOutOnAShortBar
   EXPECT_EQ(colour_bar_ticks(tall.image, tall.layout.colour_bar), 4);
 }
 
+// The colour bar's unit label, in the picture's last column (right margin 8 px per scale
+// step): rows [first, last] holding ink, and the count of ink pixels.
+struct InkRows {
+  int first = -1, last = -1, pixels = 0;
+};
+InkRows unit_label_ink(const Picture& p) {
+  const int s = p.layout.text_scale;
+  InkRows ink;
+  for (int y = 0; y < p.image.height; ++y)
+    for (int x = p.layout.width - 8 * s - kLineHeight * s; x < p.layout.width; ++x)
+      if (p.image.at(x, y) == kInkColour) {
+        if (ink.first < 0) ink.first = y;
+        ink.last = y;
+        ++ink.pixels;
+      }
+  return ink;
+}
+
+TEST_F(RenderFrame, TheUnitLabelStaysWholeInsideAPictureLowerThanItIsLong) {
+  // The wave maker's tank (6 m x 1 m) at 400 px: a picture 68 px high, a bar of 41 px, and
+  // "speed [m/s]", 65 px long: it reaches past the bar's ends and is still drawn whole.
+  domain_ = Box2{Vec2(0.0, 0.0), Vec2(6.0, 1.0)};
+  const Picture low = render(400);
+  ASSERT_EQ(low.layout.text_scale, 1);
+  ASSERT_LT(low.layout.colour_bar.height(), text_width("speed [m/s]", 1));
+  const InkRows low_ink = unit_label_ink(low);
+  EXPECT_GE(low_ink.first, 1);
+  EXPECT_LE(low_ink.last, low.image.height - 2);
+  // As many pixels as the same label in a picture tall enough for it (nothing cut off).
+  domain_ = Box2{Vec2(0.0, 0.0), Vec2(2.0, 1.0)};
+  const InkRows whole = unit_label_ink(render(400));
+  EXPECT_GT(whole.pixels, 0);
+  EXPECT_EQ(low_ink.pixels, whole.pixels);
+  // Lower still (12 m x 1 m at 800 px, scale 2: 66 px high, the label 130 px at scale 2), in
+  // smaller text, whole again.
+  domain_ = Box2{Vec2(0.0, 0.0), Vec2(12.0, 1.0)};
+  const Picture lowest = render(800);
+  ASSERT_EQ(lowest.layout.text_scale, 2);
+  const InkRows lowest_ink = unit_label_ink(lowest);
+  EXPECT_GE(lowest_ink.first, 1);
+  EXPECT_LE(lowest_ink.last, lowest.image.height - 2);
+  EXPECT_EQ(lowest_ink.pixels, whole.pixels);  // scale 1, as in the 400 px pictures
+}
+
 TEST_F(RenderFrame, TimeAndFrameLabelInTheTopLeftCorner) {
   const Picture p = render(800);
   int ink = 0;
