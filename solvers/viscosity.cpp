@@ -35,19 +35,29 @@ SmallList<MissingWallNeighbour, 4> missing_wall_neighbours(const Grid& grid, Fac
   return missing;
 }
 
-// Where the no-slip wall lies between an unknown face at xf and a same-axis neighbour at xn that
-// a solid closes, as the fraction theta of the way from xf: the zero of the collider's signed
-// distance, linear between the two (as the ghost fluid places the free surface); 1 when the
-// neighbour is closed by a domain wall (a closed wall face lies on the wall) or not by a
-// collider. Clamped below at kMinWallFraction (a face centre at or inside the collider).
+// The no-slip wall between an unknown face at xf and a same-axis neighbour at xn that a solid
+// closes: where it lies, as the fraction theta of the way from xf (the zero of the collider's
+// signed distance, linear between the two, as the ghost fluid places the free surface; 1 when
+// the neighbour is closed by a domain wall, since a closed wall face lies on the wall, or not by
+// a collider; clamped below at kMinWallFraction, for a face centre at or inside the collider),
+// and the face's velocity component there: the closing collider's rigid velocity at that point
+// (0 for a domain wall or a collider at rest).
 constexpr double kMinWallFraction = 0.01;
-double solid_wall_fraction(const SolidGeometry& solids, const Vec2& xf, const Vec2& xn) {
-  if (!solids.has_colliders()) return 1.0;
-  const double phi_n = solids.collider_distance(xn);
-  if (phi_n >= 0.0) return 1.0;
+struct SolidWall {
+  double theta = 1.0;
+  double velocity = 0.0;
+};
+SolidWall solid_wall(const SolidGeometry& solids, const Vec2& xf, const Vec2& xn, Axis axis) {
+  if (!solids.has_colliders()) return {};
+  int k = -1;
+  const double phi_n = solids.collider_distance(xn, &k);
+  if (phi_n >= 0.0) return {};
   const double phi_f = solids.collider_distance(xf);
-  if (phi_f <= 0.0) return kMinWallFraction;
-  return std::clamp(phi_f / (phi_f - phi_n), kMinWallFraction, 1.0);
+  const double theta =
+      phi_f <= 0.0 ? kMinWallFraction : std::clamp(phi_f / (phi_f - phi_n), kMinWallFraction, 1.0);
+  if (k < 0 || solids.collider_velocity.empty()) return {theta, 0.0};
+  const Vec2 at = xf + theta * (xn - xf);
+  return {theta, solids.collider_velocity[static_cast<std::size_t>(k)].at(at)[axis_index(axis)]};
 }
 
 }  // namespace
@@ -91,6 +101,7 @@ ViscositySystem viscosity_system(const G& grid, const SolidGeometry& solids, con
   build_csr_parallel(n, [&](Index row, CsrBuilder::RowEntries& entries) {
     const FaceId f = sys.row_face[row];
     const Vec2 xf = grid.face_center(f);
+    const Axis axis = grid.face_axis(f);
     int count = 0;
     double diagonal = 1.0;
     for (FaceId nb : grid.face_neighbors(f)) {
@@ -99,11 +110,14 @@ ViscositySystem viscosity_system(const G& grid, const SolidGeometry& solids, con
         diagonal += c;
         entries[count++] = {face_row[nb], -c};
       } else if (w[nb] <= 0.0) {
-        // Dirichlet: static solid, velocity 0 (rhs += c * 0), at theta d from the face rather
-        // than at the closed face itself: c / theta (the symmetric ghost-value form, Gibou et al.
-        // 2002). With the wall at the closed face a curved no-slip wall sat up to a cell outside
-        // the collider (spin-down in a circle decayed as if R were 3% larger, first order).
-        diagonal += c / solid_wall_fraction(solids, xf, grid.face_center(nb));
+        // Dirichlet at the solid's velocity u_s, at theta d from the face rather than at the
+        // closed face itself: c / theta on the diagonal, (c / theta) u_s on the right (the
+        // symmetric ghost-value form, Gibou et al. 2002). With the wall at the closed face a
+        // curved no-slip wall sat up to a cell outside the collider (spin-down in a circle
+        // decayed as if R were 3% larger, first order).
+        const SolidWall wall = solid_wall(solids, xf, grid.face_center(nb), axis);
+        diagonal += c / wall.theta;
+        sys.rhs[row] += c / wall.theta * wall.velocity;
       }
     }
     for (const MissingWallNeighbour& m : missing_wall_neighbours(grid, f))

@@ -6,9 +6,11 @@
 //   c_k = dt * nu / |x_f - x_k|^2,
 // over the unknown faces: open faces (fluid fraction > 0) next to a fluid cell. Neighbours are
 // the same-axis faces: unknown ones couple; faces closed by a solid are Dirichlet at the solid's
-// velocity (0, static solids), imposed where the collider's signed distance crosses zero between
-// the two face centres (theta of the spacing: coefficient c_k / theta); neighbours in air are free (zero normal derivative, the traction-
-// free surface approximation). Where a face has no neighbour because a domain wall is there (the
+// velocity (a moving collider's rigid velocity at the wall point; 0 for the domain walls and
+// static colliders), imposed where the collider's signed distance crosses zero between the two
+// face centres (theta of the spacing: coefficient c_k / theta, and (c_k / theta) u_solid on the
+// right); neighbours in air are free (zero normal derivative, the traction-free surface
+// approximation). Where a face has no neighbour because a domain wall is there (the
 // tangential component next to a wall), the wall is no-slip (ghost value -u_f at half a spacing:
 // 2 c_k on the diagonal, the wall's viscous stress mu u_f / (h/2)) when `no_slip_walls` or when
 // that wall's slip is `no` (viscous_no_slip_wall), else free slip. The matrix is symmetric with

@@ -120,6 +120,85 @@ TEST(ApplyViscosity, UniformVelocityConsistentWithTheWallsIsUnchangedWithFreeSli
   EXPECT_LT(u[grid.x_face(15, 0)], 1.7 - 1e-3);
 }
 
+// A moving collider holds the faces beside it at its own velocity, not at rest. Two rigid
+// motions the operator must leave alone, each with the fluid moving as the solid does:
+//   - a box translating at (0.3, 0.1) inside a slab of fluid clear of the domain walls: the
+//     uniform field is unchanged by the whole step (free neighbours in air, the box's Dirichlet
+//     values equal to the field);
+//   - a disc turning at 2 rad/s in a full box, the fluid in the same rigid rotation: the field is
+//     linear, so every row whose neighbours are unknowns or closed by the disc (not by a domain
+//     wall, which is at rest) has A u = b to round-off, the disc's wall points (theta) included.
+// With the collider treated as at rest (the right-hand side without the solid's velocity) the
+// faces next to the box lost up to 56% of their speed in one step.
+TEST(ApplyViscosity, AMovingColliderDragsTheFacesBesideItAtItsOwnVelocity) {
+  const MacGrid grid(kUnit, 32, 32);
+  {
+    SCOPED_TRACE("translating box");
+    Collider box{
+        .shape = Shape::box(Vec2(0.4, 0.4), Vec2(0.6, 0.57)), .motion = {}, .material = {}};
+    box.motion.velocity = Vec2(0.3, 0.1);
+    const SolidGeometry solids = build_solid_geometry(grid, {box}, WallMaterials{}, 0.0);
+    const CellField phi = block_phi(grid, 5, 26, 5, 26);
+    FaceField u = FaceField::Zero(grid.num_faces());
+    for (FaceId f = 0; f < grid.num_faces(); ++f)
+      if (solids.face_fluid_fraction[f] > 0.0)
+        u[f] = box.motion.velocity[axis_index(grid.face_axis(f))];
+    const FaceField before = u;
+    auto s = solver(1e-13);
+    const SolveReport report = apply_viscosity(
+        grid, solids, phi, 0.05, {.viscosity = 1.0, .density = 1000.0}, *s, u);
+    EXPECT_TRUE(report.converged);
+    EXPECT_LE((u - before).lpNorm<Eigen::Infinity>(), 1e-10);
+  }
+  {
+    SCOPED_TRACE("turning disc");
+    const Vec2 centre(0.48, 0.53);
+    const double omega = 2.0;
+    Collider disc{.shape = Shape::circle(centre, 0.17), .motion = {}, .material = {}};
+    disc.motion.angular_velocity = omega;
+    disc.motion.rotation_center = centre;
+    const SolidGeometry solids = build_solid_geometry(grid, {disc}, WallMaterials{}, 0.0);
+    const CellField phi = CellField::Constant(grid.num_cells(), -1.0);
+    auto rigid = [&](const Vec2& x) {
+      return Vec2(-omega * (x.y() - centre.y()), omega * (x.x() - centre.x()));
+    };
+    FaceField u = FaceField::Zero(grid.num_faces());
+    for (FaceId f = 0; f < grid.num_faces(); ++f)
+      if (solids.face_fluid_fraction[f] > 0.0)
+        u[f] = rigid(grid.face_center(f))[axis_index(grid.face_axis(f))];
+    const ViscositySystem sys = assemble_viscosity_system(
+        grid, solids, phi, u, 0.05, {.viscosity = 1.0, .density = 1000.0});
+    Eigen::VectorXd x(sys.row_face.size());
+    for (std::size_t r = 0; r < sys.row_face.size(); ++r) x[r] = u[sys.row_face[r]];
+    const Eigen::VectorXd residual = sys.matrix * x - sys.rhs;
+    std::vector<char> is_row(grid.num_faces(), 0);
+    for (FaceId f : sys.row_face) is_row[f] = 1;
+    int checked = 0, beside_disc = 0;
+    double worst = 0.0;
+    for (std::size_t r = 0; r < sys.row_face.size(); ++r) {
+      const FaceId f = sys.row_face[r];
+      const auto [i, j] = grid.face_ij(f);
+      const bool x_face = grid.face_axis(f) == Axis::kX;
+      if ((x_face && (j == 0 || j == 31)) || (!x_face && (i == 0 || i == 31))) continue;
+      bool clean = true, disc_neighbour = false;
+      for (FaceId nb : grid.face_neighbors(f)) {
+        if (is_row[nb]) continue;
+        const bool closed_by_disc = solids.face_fluid_fraction[nb] <= 0.0 &&
+                                    solids.collider_distance(grid.face_center(nb)) < 0.0;
+        clean = clean && closed_by_disc;
+        disc_neighbour = disc_neighbour || closed_by_disc;
+      }
+      if (!clean) continue;
+      ++checked;
+      beside_disc += disc_neighbour;
+      worst = std::max(worst, std::abs(residual[static_cast<Eigen::Index>(r)]));
+    }
+    EXPECT_GT(checked, 1000);
+    EXPECT_GT(beside_disc, 50);
+    EXPECT_LE(worst, 1e-12);
+  }
+}
+
 TEST(ApplyViscosity, SinusoidalShearDecaysByTheDiscreteBackwardEulerFactor) {
   // Liquid fills the full height H = 1 in a band of columns away from the side walls (air on
   // both sides: zero normal derivative, so x does not couple). u = sin(pi y / H) on the x-faces,
