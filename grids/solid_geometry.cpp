@@ -55,12 +55,18 @@ double fraction_outside(double phi_a, double phi_b) {
 
 namespace {
 
-// Distance from x to the nearest domain wall, with the wall's inward normal.
-double wall_distance(const Box2& box, const Vec2& x, Vec2& normal, int& wall) {
+// Distance from x to the nearest domain wall, with the wall's inward normal. Nearest in cells:
+// each distance over the cell spacing along that wall's normal (`spacing`, along x and y), so
+// that a face half a cell above the floor belongs to the floor even when the side wall is
+// nearer in metres (a corner of cells taller than wide).
+double wall_distance(const Box2& box, const Vec2& x, const Vec2& spacing, Vec2& normal,
+                     int& wall) {
   const double d[4] = {x.x() - box.min.x(), box.max.x() - x.x(), x.y() - box.min.y(),
                        box.max.y() - x.y()};
   const Vec2 n[4] = {Vec2(1, 0), Vec2(-1, 0), Vec2(0, 1), Vec2(0, -1)};
-  int k = static_cast<int>(std::min_element(d, d + 4) - d);
+  int k = 0;
+  for (int q = 1; q < 4; ++q)
+    if (d[q] * spacing[k / 2] < d[k] * spacing[q / 2]) k = q;  // d_q / s_q < d_k / s_k
   normal = n[k];
   wall = k;  // kWallLeft, kWallRight, kWallBottom, kWallTop
   return d[k];
@@ -97,9 +103,14 @@ void sample_solids(const Grid& grid, SolidGeometry& s) {
     s.face_fluid_fraction[f] =
         fraction_outside(s.collider_phi_nodes[ends[0]], s.collider_phi_nodes[ends[1]]);
     const Vec2 x = grid.face_center(f);
+    // The cell spacing at the face along x and y (along its axis, and across).
+    const int a = axis_index(grid.face_axis(f));
+    Vec2 spacing;
+    spacing[a] = grid.face_cell_distance(f);
+    spacing[1 - a] = grid.face_area(f);
     Vec2 n;
     int wall = 0;
-    double d = wall_distance(grid.domain(), x, n, wall);
+    double d = wall_distance(grid.domain(), x, spacing, n, wall);
     surface[f] = wall;
     if (s.has_colliders()) {
       int k = -1;
@@ -116,10 +127,15 @@ void sample_solids(const Grid& grid, SolidGeometry& s) {
         n = len > 0.0 ? Vec2(n / len) : Vec2::Zero();
       }
     }
-    if (s.face_fluid_fraction[f] > 0.0 && d < h && n.squaredNorm() > 0.0) {
+    // "One cell" along the normal: the face's cell spacing there (h_y from the floor, h_x from a
+    // side wall), so that the first row of faces beside a wall, half a cell from it, is near on
+    // cells of any aspect (with h the smaller side, a floor under cells twice as tall as wide
+    // had none).
+    const double reach = std::hypot(n.x() * spacing.x(), n.y() * spacing.y());
+    if (s.face_fluid_fraction[f] > 0.0 && d < reach && n.squaredNorm() > 0.0) {
       near[f] = 1;
       normal[f] = n;
-    } else if (s.face_fluid_fraction[f] == 0.0 && d > -2.0 * h && n.squaredNorm() > 0.0) {
+    } else if (s.face_fluid_fraction[f] == 0.0 && d > -2.0 * reach && n.squaredNorm() > 0.0) {
       near[f] = 3;
       normal[f] = n;
     }

@@ -65,14 +65,16 @@ bool apply_wall_law(const Grid& grid, const SolidGeometry& solids, double nu, do
   if (!any) return false;
   const auto& near = solids.near_solid_faces;
   const Box2 domain = grid.domain();
-  const double h = grid.min_cell_size();
   // Each listed face is written from its own value only, so the loop updates in place.
   parallel_for(near.size(), [&](std::size_t k) {
     const NearSolidFace& n = near[k];
     if (n.surface > kWallTop || solids.material(n.surface).slip != SlipCondition::kWallLaw) return;
     const FaceId f = n.face;
     const WallSide side = wall_side(domain, n.surface, grid.face_center(f));
-    if (grid.face_axis(f) != side.tangential || !(side.distance > 0.0) || side.distance >= h)
+    // The first row: within one cell spacing along the wall's normal (a tangential face's
+    // length), on cells of any aspect.
+    if (grid.face_axis(f) != side.tangential || !(side.distance > 0.0) ||
+        side.distance >= grid.face_area(f))
       return;
     bool wet = false;
     for (CellId c : grid.face_cells(f)) wet = wet || (c != kNoCell && liquid_phi[c] < 0.0);

@@ -22,8 +22,8 @@
 // face in the log region (y+ above about 30; nearer the wall the formula is still continuous,
 // but the flow above the face has no resolved layer, so the stress for the face's speed is
 // overestimated). It does not model the layer above the first face (no turbulent viscosity).
-// The first row is found by distance (< min_cell_size): on a graded grid (the quadtree) whose
-// cells at the wall are larger, it would need each face's own spacing.
+// The first row is found by distance: a tangential face closer to the wall than its own length
+// (the cell spacing along the wall's normal), so on cells of any aspect and on graded grids.
 // [S61] D. B. Spalding, "A single formula for the law of the wall", J. Appl. Mech. 28 (1961)
 // 455-458.
 

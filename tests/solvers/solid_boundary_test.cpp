@@ -16,6 +16,8 @@
 #include <limits>
 #include <random>
 #include <set>
+#include <string>
+#include <utility>
 
 #include "grids/mac_grid.h"
 #include "grids/solid_geometry.h"
@@ -60,24 +62,32 @@ FaceField uniform(const MacGrid& g, double u0, double v0, bool walls_zero) {
 }
 
 TEST(SolidGeometry, NearWallFacesAreTheTangentialFacesHalfACellFromAWall) {
-  // The precondition of the hand-computed values below.
-  const MacGrid g(kUnit, 8, 8);
-  const SolidGeometry solids = build_solid_geometry(g, {});
-  std::set<FaceId> expected;
-  for (FaceId f = 0; f < g.num_faces(); ++f)
-    if (side_of(g, f) != Side::kNone) expected.insert(f);
-  ASSERT_EQ(expected.size(), 28u);
-  std::set<FaceId> got;
-  for (const NearSolidFace& nf : solids.near_solid_faces) {
-    got.insert(nf.face);
-    const Vec2 want = side_of(g, nf.face) == Side::kFloor     ? Vec2(0, 1)
-                      : side_of(g, nf.face) == Side::kCeiling ? Vec2(0, -1)
-                      : side_of(g, nf.face) == Side::kLeft    ? Vec2(1, 0)
-                                                              : Vec2(-1, 0);
-    EXPECT_EQ(nf.normal, want) << nf.face;
+  // The precondition of the hand-computed values below; on square cells and on cells up to
+  // three times as tall as wide or as wide as tall (the first row above the floor is h_y / 2
+  // from it, not within the smaller side h_x when h_y >= 2 h_x: those grids had no near faces
+  // on the floor and ceiling, or none on the side walls, and in their corners the first floor
+  // face, nearer the side wall in metres, belonged to the side wall).
+  for (const auto& [nx, ny] : {std::pair{8, 8}, std::pair{8, 4}, std::pair{8, 3}, std::pair{3, 8}}) {
+    SCOPED_TRACE(std::to_string(nx) + " x " + std::to_string(ny));
+    const MacGrid g(kUnit, nx, ny);
+    const SolidGeometry solids = build_solid_geometry(g, {});
+    std::set<FaceId> expected;
+    for (FaceId f = 0; f < g.num_faces(); ++f)
+      if (side_of(g, f) != Side::kNone) expected.insert(f);
+    ASSERT_EQ(expected.size(), static_cast<std::size_t>(2 * (nx - 1) + 2 * (ny - 1)));
+    std::set<FaceId> got;
+    for (const NearSolidFace& nf : solids.near_solid_faces) {
+      got.insert(nf.face);
+      const Vec2 want = side_of(g, nf.face) == Side::kFloor     ? Vec2(0, 1)
+                        : side_of(g, nf.face) == Side::kCeiling ? Vec2(0, -1)
+                        : side_of(g, nf.face) == Side::kLeft    ? Vec2(1, 0)
+                                                                : Vec2(-1, 0);
+      EXPECT_EQ(nf.normal, want) << nf.face;
+    }
+    EXPECT_EQ(got, expected);
+    // x = 0, 1 and y = 0, 1
+    EXPECT_EQ(solids.wall_faces.size(), static_cast<std::size_t>(2 * nx + 2 * ny));
   }
-  EXPECT_EQ(got, expected);
-  EXPECT_EQ(solids.wall_faces.size(), 2u * 8u + 2u * 8u);  // x = 0, 1 and y = 0, 1
 }
 
 // Friction 0 (free slip) on a random face field leaves every face bitwise as it was.

@@ -122,6 +122,34 @@ TEST(ApplyWallLaw, BrakesTheWetFirstRowAboveTheFloorByItsImplicitStressAndNothin
   EXPECT_EQ(slowed, 6);  // i = 1 .. 7 but 6
 }
 
+// Cells three times as tall as wide (8 x 3 over the unit square): the first row above the
+// floor is at h_y / 2 = 1/6, beyond the smaller side h_x = 1/8 but within its own spacing; it is
+// braked as on square cells (it was left alone when the row was sought within h_x).
+TEST(ApplyWallLaw, FindsTheFirstRowOnCellsTallerThanWide) {
+  const MacGrid grid(Box2{Vec2(0.0, 0.0), Vec2(1.0, 1.0)}, 8, 3);
+  WallMaterials walls;
+  walls[kWallBottom].slip = SlipCondition::kWallLaw;
+  const SolidGeometry solids = build_solid_geometry(grid, std::vector<Collider>{}, walls, 0.0);
+  const CellField liquid_phi = CellField::Constant(grid.num_cells(), -0.1);
+  FaceField u(grid.num_faces());
+  for (FaceId f = 0; f < grid.num_faces(); ++f) u[f] = grid.face_axis(f) == Axis::kX ? 1.0 : 0.5;
+  const FaceField before = u;
+  const double nu = 1e-3, dt = 0.01, y = 1.0 / 6.0;
+  apply_wall_law(grid, solids, nu, dt, liquid_phi, u);
+  const double u_tau = wall_friction_velocity(1.0, y, nu);
+  int slowed = 0;
+  for (FaceId f = 0; f < grid.num_faces(); ++f) {
+    const auto [i, j] = grid.face_ij(f);
+    if (grid.face_axis(f) == Axis::kX && j == 0 && i > 0 && i < 8) {
+      EXPECT_DOUBLE_EQ(u[f], 1.0 / (1.0 + dt * u_tau * u_tau / (2.0 * y))) << f;
+      ++slowed;
+    } else {
+      EXPECT_EQ(u[f], before[f]) << f;
+    }
+  }
+  EXPECT_EQ(slowed, 7);
+}
+
 TEST(ApplyWallLaw, InTheLaminarLimitIsTheNoSlipWallTermOfTheViscositySolve) {
   // A speed so small that y+ << 1: u+ = y+, tau = mu u / y, and the stage's factor
   // 1 + dt u_tau^2 / (u 2y) = 1 + dt nu / (2 y^2). The viscosity system's diagonal at a floor
