@@ -1,8 +1,13 @@
 #pragma once
 // Adaptive substeps from a CFL number (the seed's rule, made self-consistent): the step dt is
 // the largest with (v + |g| dt) dt <= cfl * h, where v is the largest velocity component at the
-// centres of the fluid cells (the field particles are advected through), so that after the body
-// force's acceleration over the step no particle crosses more than `cfl` cells per axis.
+// centres of the fluid cells, so that after the body force's acceleration over the step the
+// cell-centre velocity carries nothing more than `cfl` cells per axis. It bounds the mean of
+// each cell's two faces, as the seed and Jet do, not every face: a particle beside a face faster
+// than that mean (a blob squeezed from both sides, as where the double dam break's columns
+// meet) can go further. Bounding the largest face value instead took 3%, 2% and 18% more
+// substeps on the dam break, water drop and double dam break (480 frames each); the seed's rule
+// is kept, so that `time.cfl` means what it means in the seed and Jet.
 //
 // With surface tension the step is also kept below the capillary limit of Brackbill, Kothe &
 // Zemach 1992 ("A continuum method for modeling surface tension", J. Comput. Phys. 100):
