@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <iomanip>
+#include <iterator>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -42,6 +43,9 @@ struct StudyCase {
   std::string resolution_unit;
   Runner runner;
   std::vector<Planned> plan;
+  // Why no convergence order is fitted over its resolution sweeps (empty: orders are fitted,
+  // the error being against a solution the discretisation converges to).
+  std::string no_order;
 };
 
 struct Row {
@@ -107,6 +111,11 @@ void sweep(std::vector<Planned>& plan, const std::string& name, const CaseSettin
   }
 }
 
+// The seed's 480-frame scenes of the volume cases (volume_SCENE); --quick runs the first (and
+// those --cases names).
+constexpr const char* kVolumeScenes[] = {"dam_break", "dam_break_viscous", "double_dam_break",
+                                         "water_drop"};
+
 std::vector<StudyCase> make_cases(const StudyOptions& o) {
   const std::string src = o.source_dir;
   const bool q = o.quick;
@@ -129,7 +138,7 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
 
   {  // 1 Martin & Moyce
     StudyCase c{"martin_moyce", "dam break against Martin & Moyce (1952), square column; error = max(front, height) relative error", "cells per a",
-                [src](const CaseSettings& s) { return validation::run_martin_moyce(src, s); }, {}};
+                [src](const CaseSettings& s) { return validation::run_martin_moyce(src, s); }, {}, "the error is against an experiment, not a solution the grid converges to"};
     CaseSettings base;
     base.resolution = 32;
     sweep(c.plan, "resolution", base, q ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 128}, res);
@@ -154,8 +163,8 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
     cases.push_back(std::move(c));
   }
   {  // 2 resting pool
-    StudyCase c{"resting_pool", "resting pool; error = max particle speed / sqrt(g h)", "cells per m",
-                [src](const CaseSettings& s) { return validation::run_resting_pool(src, s); }, {}};
+    StudyCase c{"resting_pool", "resting pool; error = max particle speed / sqrt(g h), h the cell size", "cells per m",
+                [src](const CaseSettings& s) { return validation::run_resting_pool(src, s); }, {}, "a pool at rest: the lattice pool is at round-off, the jittered one's speed is read against the grid's own wave speed sqrt(g h)"};
     for (const std::string seeding : {"lattice", "jittered"}) {
       CaseSettings base;
       base.seeding = seeding;
@@ -175,7 +184,7 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
   }
   {  // 3 Taylor-Green, viscous
     StudyCase c{"taylor_green", "Taylor-Green vortex, nu = 0.01; error = |fitted energy decay rate / (4 nu k^2) - 1|", "cells per side",
-                [src](const CaseSettings& s) { return validation::run_taylor_green(src, s, true); }, {}};
+                [src](const CaseSettings& s) { return validation::run_taylor_green(src, s, true); }, {}, ""};
     CaseSettings base;
     base.resolution = q ? 64 : 128;
     sweep(c.plan, "resolution", base, q ? std::vector<int>{32, 64} : std::vector<int>{32, 64, 128, 256}, res);
@@ -188,7 +197,7 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
   }
   {  // 3b Taylor-Green, inviscid: the transfers' numerical dissipation
     StudyCase c{"taylor_green_inviscid", "Taylor-Green vortex, inviscid; error = share of the kinetic energy lost in 1 s (all numerical)", "cells per side",
-                [src](const CaseSettings& s) { return validation::run_taylor_green(src, s, false); }, {}};
+                [src](const CaseSettings& s) { return validation::run_taylor_green(src, s, false); }, {}, ""};
     CaseSettings base;
     base.resolution = q ? 64 : 128;
     add_transfers(c.plan, base);
@@ -202,7 +211,7 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
   }
   {  // 4 spin-down
     StudyCase c{"spin_down", "spin-down in a no-slip circle; error = max relative error of L/L0 against the Bessel series up to R^2/nu/10", "cells per R",
-                [src](const CaseSettings& s) { return validation::run_spin_down(src, s); }, {}};
+                [src](const CaseSettings& s) { return validation::run_spin_down(src, s); }, {}, ""};
     CaseSettings base;
     base.resolution = q ? 32 : 64;
     sweep(c.plan, "resolution", base, q ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 96}, res);
@@ -223,7 +232,8 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
                 [problem](const CaseSettings& s) {
                   return validation::run_poisson(problem, s.resolution > 0 ? s.resolution : 128, s);
                 },
-                {}};
+                {},
+                ""};
     CaseSettings base;
     base.pressure_solver = "cholmod";
     base.tolerance = 1e-12;
@@ -250,9 +260,12 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
                         return c.rfind("volume", 0) == 0;
                       });
   if (volume) {
-    const std::vector<std::string> scenes =
-        q ? std::vector<std::string>{"dam_break"}
-          : std::vector<std::string>{"dam_break", "dam_break_viscous", "double_dam_break", "water_drop"};
+    // --quick: the first scene and any named in --cases.
+    std::vector<std::string> scenes;
+    for (const char* scene : kVolumeScenes)
+      if (!q || scenes.empty() ||
+          std::find(o.cases.begin(), o.cases.end(), std::string("volume_") + scene) != o.cases.end())
+        scenes.emplace_back(scene);
     for (const std::string& scene : scenes) {
       // The scene's own grid (its runs keep it), so the tables show its cells per side, not 0.
       CaseSettings own;
@@ -263,7 +276,8 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
                   "fluid area drift over 480 frames of configs/" + scene + ".yaml; error = |area drift| at the end",
                   "cells per side",
                   [src, scene](const CaseSettings& s) { return validation::run_volume_drift(src, scene, s); },
-                  {}};
+                  {},
+                  "the error is the volume drift of a scene, not against a solution"};
       sweep(v.plan, "cfl", own, q ? std::vector<double>{1, 5} : std::vector<double>{1, 2, 5}, cfl);
       plan_one(v.plan, "reflection", reflecting(own));
       if (!q && scene == "dam_break") {  // the transfers and both cores on one scene
@@ -286,25 +300,32 @@ std::string fmt(double v) {
 // Pareto front (pareto_front; apps/study_plots.py draws study.csv's pareto column).
 bool model_variant(const Row& r) { return !r.settings.extra_overrides.empty(); }
 
-std::vector<bool> pareto(const std::vector<const Row*>& rows) {
-  std::vector<StudyPoint> points;
-  for (const Row* r : rows) points.push_back({r->run.wall_seconds, r->run.error, model_variant(*r)});
-  return pareto_front(points);
-}
+// A value as study.csv prints it (fmt): the front is decided on these, so that it can be
+// recomputed from the file (errors that agree to the six digits shown are the same error).
+double as_printed(double v) { return std::isfinite(v) ? std::stod(fmt(v)) : v; }
 
-// The front of each row's own case, row by row (study.csv's `pareto` column, which the plots
-// read rather than recompute).
+// Runs that compete for one front: the same case and the same seeding (the resting pool's
+// lattice and jittered pools are two problems, errors six decades apart).
+std::string front_group(const Row& r) { return r.case_name + "|" + r.settings.seeding; }
+
+// The front of each row's own group, row by row (study.csv's `pareto` column, which the plots
+// and study.md read rather than recompute).
 std::vector<bool> pareto_by_case(const std::vector<Row>& rows) {
   std::vector<bool> marks(rows.size(), false);
   std::vector<std::string> done;
   for (const Row& first : rows) {
-    if (std::find(done.begin(), done.end(), first.case_name) != done.end()) continue;
-    done.push_back(first.case_name);
-    std::vector<const Row*> mine;
+    const std::string group = front_group(first);
+    if (std::find(done.begin(), done.end(), group) != done.end()) continue;
+    done.push_back(group);
+    std::vector<StudyPoint> points;
     std::vector<std::size_t> at;
     for (std::size_t i = 0; i < rows.size(); ++i)
-      if (rows[i].case_name == first.case_name) mine.push_back(&rows[i]), at.push_back(i);
-    const std::vector<bool> front = pareto(mine);
+      if (front_group(rows[i]) == group) {
+        points.push_back({as_printed(rows[i].run.wall_seconds), as_printed(rows[i].run.error),
+                          model_variant(rows[i])});
+        at.push_back(i);
+      }
+    const std::vector<bool> front = pareto_front(points);
     for (std::size_t k = 0; k < at.size(); ++k) marks[at[k]] = front[k];
   }
   return marks;
@@ -338,6 +359,46 @@ void write_csv(const std::filesystem::path& file, const std::vector<Row>& rows,
   std::filesystem::rename(file.string() + ".tmp", file);
 }
 
+// DIR/cases.csv: what each case's numbers mean, for the plots' axes: the resolution's unit,
+// the error's definition, and why no order is fitted (empty: orders are fitted).
+void write_cases_csv(const std::filesystem::path& file, const std::vector<StudyCase>& cases,
+                     const std::vector<Row>& rows) {
+  // Quoted fields (the definitions hold commas), quotes doubled.
+  auto quoted = [](const std::string& text) {
+    std::string out = "\"";
+    for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return out + "\"";
+  };
+  std::ofstream out(file.string() + ".tmp");
+  out << "case,resolution_unit,error,no_order\n";
+  for (const StudyCase& c : cases)
+    if (std::any_of(rows.begin(), rows.end(), [&](const Row& r) { return r.case_name == c.name; }))
+      out << c.name << ',' << quoted(c.resolution_unit) << ',' << quoted(c.what) << ','
+          << quoted(c.no_order) << '\n';
+  out.close();
+  std::filesystem::rename(file.string() + ".tmp", file);
+}
+
+// What an earlier study left in DIR that this one may not rewrite (fewer cases, fewer runs):
+// its tables, plots and series, so that no file in DIR belongs to another study.
+void remove_earlier_outputs(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  for (const char* name : {"study.csv", "study.md", "cases.csv", "study.png", "convergence.png",
+                           "martin_moyce_curves.png"})
+    fs::remove(dir / name);
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && name.rfind("pareto_", 0) == 0 && e.path().extension() == ".png")
+      fs::remove(e.path());
+  }
+  if (fs::is_directory(dir / "series"))
+    for (const fs::directory_entry& e : fs::directory_iterator(dir / "series")) {
+      const std::string name = e.path().filename().string();
+      if (e.is_regular_file() && name.rfind("run_", 0) == 0 && e.path().extension() == ".csv")
+        fs::remove(e.path());
+    }
+}
+
 void write_series(const std::filesystem::path& dir, const Row& r) {
   if (r.run.series.empty()) return;
   const std::filesystem::path file = dir / ("run_" + std::to_string(r.id) + ".csv");
@@ -359,34 +420,50 @@ double fitted_order(const std::vector<const Row*>& rows, const std::function<dou
   return x.size() >= 2 ? -validation::fitted_slope(x, y) : std::nan("");
 }
 
+// The settings a row has beside the table's columns: the extra overrides of another model and
+// a ghost-fluid clamp other than the default.
+std::string other_settings(const CaseSettings& s) {
+  std::string out = overrides_label(s);
+  if (s.min_surface_fraction != CaseSettings{}.min_surface_fraction)
+    out += (out.empty() ? "" : "; ") + std::string("min_surface_fraction ") +
+           fmt(s.min_surface_fraction);
+  return out.empty() ? "-" : out;
+}
+
 void write_markdown(const std::filesystem::path& file, const std::vector<StudyCase>& cases,
                     const std::vector<Row>& rows, bool quick) {
   std::ofstream out(file.string() + ".tmp");
   out << "# tide study" << (quick ? " (--quick)" : "") << "\n\n"
-      << "One row per run; `pareto` marks the runs of the case's own model that no other such "
-         "run beats in both wall time and error (`other model`: a run with a physical model of "
-         "its own, the `overrides` column of study.csv, never on the front). Wall seconds are the simulation (or projection) alone, on a shared "
-         "machine: compare within one study.\n";
+      << "One row per run; `pareto` marks the runs of the case's own model for which no other "
+         "such run of the same seeding is at least as fast and as accurate and better in one, "
+         "on the values as study.csv prints them (`other model`: a run with a physical model of "
+         "its own, the `overrides` column of study.csv, never on the front). Wall seconds are "
+         "the simulation (or projection) alone, on a shared machine: compare within one study.\n";
+  const std::vector<bool> front = pareto_by_case(rows);
   for (const StudyCase& c : cases) {
     std::vector<const Row*> mine;
-    for (const Row& r : rows)
-      if (r.case_name == c.name) mine.push_back(&r);
+    std::vector<bool> mine_front;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (rows[i].case_name == c.name) mine.push_back(&rows[i]), mine_front.push_back(front[i]);
     if (mine.empty()) continue;
-    const std::vector<bool> front = pareto(mine);
     out << "\n## " << c.name << "\n\n" << c.what << ". Resolution: " << c.resolution_unit << ".\n\n";
-    out << "| run | sweep | resolution | transfer | solver | tolerance | cfl | threads | seeding | wall s | substeps | iterations | error | measures | pareto |\n"
-        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    out << "| run | sweep | resolution | transfer | solver | tolerance | cfl | threads | seeding | other settings | wall s | substeps | iterations | error | measures | pareto |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < mine.size(); ++i) {
       const Row& r = *mine[i];
       const CaseSettings& s = r.settings;
       out << "| " << r.id << " | " << r.sweep << " | " << s.resolution << " | " << transfer_label(s) << " | "
           << s.pressure_solver << " | " << fmt(s.tolerance) << " | " << fmt(s.cfl) << " | " << s.threads << " | "
-          << s.seeding << " | " << std::fixed << std::setprecision(2) << r.run.wall_seconds
-          << std::defaultfloat << " | " << r.run.substeps << " | " << r.run.pressure_iterations << " | "
-          << std::setprecision(3) << r.run.error << std::defaultfloat << " | ";
+          << s.seeding << " | " << other_settings(s) << " | " << std::setprecision(3)
+          << r.run.wall_seconds << " | " << r.run.substeps << " | " << r.run.pressure_iterations
+          << " | " << r.run.error << std::setprecision(6) << " | ";
       for (std::size_t k = 0; k < r.run.measures.size(); ++k)
         out << (k ? ", " : "") << r.run.measures[k].first << " " << fmt(r.run.measures[k].second);
-      out << " | " << (front[i] ? "yes" : (model_variant(r) ? "other model" : "")) << " |\n";
+      out << " | " << (mine_front[i] ? "yes" : (model_variant(r) ? "other model" : "")) << " |\n";
+    }
+    if (!c.no_order.empty()) {
+      out << "\nNo convergence order is fitted: " << c.no_order << ".\n";
+      continue;
     }
     // Fitted orders over each resolution sweep.
     std::map<std::string, std::vector<const Row*>> by_sweep;
@@ -414,7 +491,8 @@ std::vector<std::string> study_case_names() {
 }
 
 void run_study(const StudyOptions& options, std::ostream& log) {
-  const std::vector<std::string> known = study_case_names();
+  std::vector<std::string> known = study_case_names();
+  for (const char* scene : kVolumeScenes) known.push_back(std::string("volume_") + scene);
   for (const std::string& c : options.cases)
     if (std::find(known.begin(), known.end(), c) == known.end()) {
       std::string list;
@@ -430,6 +508,7 @@ void run_study(const StudyOptions& options, std::ostream& log) {
   std::vector<StudyCase> cases = make_cases(options);  // before the output: a bad source writes nothing
   const std::filesystem::path out = options.out_dir;
   std::filesystem::create_directories(out / "series");
+  remove_earlier_outputs(out);
   std::vector<Row> rows;
   std::vector<std::string> measures;
   for (const StudyCase& c : cases) {
@@ -457,6 +536,7 @@ void run_study(const StudyOptions& options, std::ostream& log) {
     // Written after each case, so an interrupted study keeps what it measured.
     write_csv(out / "study.csv", rows, measures);
     write_markdown(out / "study.md", cases, rows, options.quick);
+    write_cases_csv(out / "cases.csv", cases, rows);
   }
   if (options.python.empty()) return;
   const std::string script = options.source_dir + "/apps/study_plots.py";
@@ -475,7 +555,9 @@ void run_study(const StudyOptions& options, std::ostream& log) {
 std::vector<bool> pareto_front(const std::vector<StudyPoint>& runs) {
   std::vector<bool> front(runs.size(), true);
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    front[i] = !runs[i].other_model;
+    // A run whose error or time is not a number is beaten by none and beats none: off it.
+    front[i] = !runs[i].other_model && std::isfinite(runs[i].error) &&
+               std::isfinite(runs[i].wall_seconds);
     for (std::size_t j = 0; j < runs.size() && front[i]; ++j) {
       const StudyPoint &a = runs[i], &b = runs[j];
       if (j != i && !b.other_model && b.wall_seconds <= a.wall_seconds && b.error <= a.error &&

@@ -6,10 +6,13 @@
 //   DIR/study.csv   one row per run: case, sweep, every setting, wall seconds, substeps,
 //                   pressure iterations, the headline error and every error measure;
 //   DIR/study.md    the same as tables per case, the Pareto-optimal runs and fitted orders;
+//   DIR/cases.csv   per case: the resolution's unit, the error's definition, and why no order
+//                   is fitted where none is (an experiment, a pool at rest);
 //   DIR/series/run_N.csv  the curves of run N (name,x,y), e.g. the surge front against time;
 //   DIR/*.png       plots by apps/study_plots.py (matplotlib, via /usr/bin/python3): error
 //                   against wall time per case with the Pareto front, and convergence plots.
-// Wall times come from one process on a shared machine: compare within one study.
+// Wall times come from one process on a shared machine: compare within one study. An earlier
+// study's files in DIR (these names) are removed first, so none is left from another study.
 
 #include <iosfwd>
 #include <string>
@@ -19,7 +22,7 @@ namespace tide {
 
 struct StudyOptions {
   std::vector<std::string> cases;  // empty: all (study_case_names())
-  bool quick = false;              // fewer and smaller runs: 35 s to 2 minutes on 2 cores
+  bool quick = false;              // fewer and smaller runs (all cases: about 35 s on 2 cores)
   std::string out_dir = "out/study";
   std::string source_dir = ".";    // where configs/, tests/data/ and apps/study_plots.py are
   std::string python = "/usr/bin/python3";  // runs apps/study_plots.py; "" skips the plots
@@ -38,7 +41,9 @@ struct StudyPoint {
   bool other_model = false;
 };
 // front[i]: run i is of the case's own model and no other such run is at least as cheap and as
-// accurate and better in one. Runs of other models are never on it and dominate nothing.
+// accurate and better in one. Runs of other models are never on it and dominate nothing, nor
+// are runs whose error or time is not finite. (The study passes the values as study.csv prints
+// them, one front per case and seeding.)
 std::vector<bool> pareto_front(const std::vector<StudyPoint>& runs);
 
 }  // namespace tide

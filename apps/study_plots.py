@@ -1,14 +1,18 @@
 #!/usr/bin/python3
 """Plots of `tide study` (apps/study.cpp), which runs this script as
     /usr/bin/python3 apps/study_plots.py DIR
-It reads DIR/study.csv and DIR/series/run_N.csv and writes into DIR:
+It reads DIR/study.csv, DIR/cases.csv and DIR/series/run_N.csv and writes into DIR:
   study.png                    error against wall time of every case (one panel each, log-log),
-                               the Pareto front (runs of the case's own model that no other such
-                               run beats in both) as a line; runs with another physical model
-                               (the case's extra overrides) hollow, off the front
+                               the Pareto front (study.csv's pareto column: runs of the case's
+                               own model that no other such run of the same seeding is at least
+                               as fast and as accurate as, and better in one) as a line per
+                               seeding; runs with another physical model (the case's extra
+                               overrides) hollow, off the front
   pareto_CASE.png              the same panel alone, larger, the front and other models labelled
   convergence.png              error against resolution for every resolution sweep of 3 or more
-                               sizes, with the least-squares order (removed when there is none)
+                               sizes, with the least-squares order, for the cases whose error is
+                               against a solution the grid converges to (cases.csv's no_order
+                               empty; removed when there is none)
   martin_moyce_curves.png      surge front and column height against T for the resolution sweep,
                                with the experiment's points
 Needs numpy and matplotlib (Debian: python3-matplotlib).
@@ -40,6 +44,32 @@ def read_rows(directory):
         for key in ("wall_s", "error", "resolution", "cfl", "tolerance", "flip_ratio"):
             r[key] = float(r[key])
     return rows
+
+
+def read_cases(directory):
+    """case -> {resolution_unit, error, no_order} from DIR/cases.csv ({} for an older study)."""
+    path = os.path.join(directory, "cases.csv")
+    if not os.path.exists(path):
+        return {}
+    with open(path, newline="") as f:
+        return {r["case"]: r for r in csv.DictReader(f)}
+
+
+def error_label(info):
+    """The y axis: the case's error as cases.csv defines it ("... error = WHAT"), else "error"."""
+    what = info.get("error", "")
+    return "error: " + what.split("error = ", 1)[1] if "error = " in what else "error"
+
+
+def wrapped(text, width=60):
+    lines, line = [], ""
+    for word in text.split():
+        if line and len(line) + 1 + len(word) > width:
+            lines.append(line)
+            line = word
+        else:
+            line = (line + " " + word).strip()
+    return "\n".join(lines + [line])
 
 
 def transfer_label(r):
@@ -83,15 +113,20 @@ def is_model_variant(r):
 
 
 def pareto(rows):
-    """The case's Pareto front as study.csv marks it (apps/study.cpp, pareto_front), by wall time."""
-    return sorted([r for r in rows if r.get("pareto") == "1"], key=lambda r: r["wall_s"])
+    """The Pareto fronts as study.csv marks them (apps/study.cpp, pareto_front), one per seeding,
+    each by wall time."""
+    fronts = {}
+    for r in rows:
+        if r.get("pareto") == "1":
+            fronts.setdefault(r["seeding"], []).append(r)
+    return [sorted(f, key=lambda r: r["wall_s"]) for _, f in sorted(fronts.items())]
 
 
 def floor_error(e):
     return max(e, 1e-16)
 
 
-def pareto_panel(ax, case, rows, label_points):
+def pareto_panel(ax, case, rows, label_points, info):
     sweeps = sorted(set(r["sweep"] for r in rows))
     for sweep in sweeps:
         in_sweep = [r for r in rows if r["sweep"] == sweep]
@@ -106,11 +141,14 @@ def pareto_panel(ax, case, rows, label_points):
                        marker=SWEEP_MARKERS.get(sweep, "o"), s=28, alpha=0.8,
                        label=label + (" (other model)" if variant else ""),
                        **({"facecolors": "none", "edgecolors": "C7"} if variant else {}))
-    front = pareto(rows)
-    ax.plot([max(r["wall_s"], 1e-4) for r in front], [floor_error(r["error"]) for r in front],
-            "k-", lw=1.2, alpha=0.7, label="Pareto front")
-    ax.scatter([max(r["wall_s"], 1e-4) for r in front], [floor_error(r["error"]) for r in front],
-               facecolors="none", edgecolors="k", s=90, lw=1.2)
+    fronts = pareto(rows)
+    for k, line in enumerate(fronts):
+        ax.plot([max(r["wall_s"], 1e-4) for r in line], [floor_error(r["error"]) for r in line],
+                "k-", lw=1.2, alpha=0.7,
+                label=("Pareto front" + (" per seeding" if len(fronts) > 1 else "")) if k == 0 else None)
+        ax.scatter([max(r["wall_s"], 1e-4) for r in line], [floor_error(r["error"]) for r in line],
+                   facecolors="none", edgecolors="k", s=90, lw=1.2)
+    front = [r for line in fronts for r in line]
     ax.set_xscale("log")
     ax.set_yscale("log")
     if label_points:
@@ -140,7 +178,7 @@ def pareto_panel(ax, case, rows, label_points):
         ax.yaxis.set_minor_formatter(ticker.FormatStrFormatter("%.3g"))
         ax.tick_params(axis="y", which="minor", labelsize=6)
     ax.set_xlabel("wall seconds")
-    ax.set_ylabel("error")
+    ax.set_ylabel(wrapped(error_label(info), 45), fontsize=7)
     ax.set_title(case, fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
 
@@ -168,6 +206,7 @@ def read_series(directory, run_id):
 
 def main(directory):
     rows = read_rows(directory)
+    infos = read_cases(directory)
     if rows and "pareto" not in rows[0]:
         print("study_plots: study.csv has no pareto column (an older tide wrote it): no Pareto "
               "front drawn; rerun tide study", file=sys.stderr)
@@ -181,18 +220,20 @@ def main(directory):
     nrows = math.ceil(len(cases) / cols)
     fig, axes = plt.subplots(nrows, cols, figsize=(5 * cols, 3.8 * nrows), squeeze=False)
     for k, case in enumerate(cases):
-        pareto_panel(axes[k // cols][k % cols], case, [r for r in rows if r["case"] == case], False)
+        pareto_panel(axes[k // cols][k % cols], case, [r for r in rows if r["case"] == case], False,
+                     infos.get(case, {}))
         axes[k // cols][k % cols].legend(fontsize=6, framealpha=0.5)  # points behind it stay visible
     for k in range(len(cases), nrows * cols):
         axes[k // cols][k % cols].axis("off")
-    fig.suptitle("tide study: error against wall time (Pareto front: no run of the case's model is both faster and more accurate)")
-    fig.tight_layout()
+    fig.suptitle("tide study: error against wall time (Pareto front: no run of the case's model "
+                 "and seeding is both as fast and as accurate, and better in one)")
+    fig.tight_layout(rect=(0, 0, 1, 0.97))  # the title clear of the first row's
     fig.savefig(os.path.join(directory, "study.png"), dpi=110)
     plt.close(fig)
 
     for case in cases:
         fig, ax = plt.subplots(figsize=(9, 5))
-        pareto_panel(ax, case, [r for r in rows if r["case"] == case], True)
+        pareto_panel(ax, case, [r for r in rows if r["case"] == case], True, infos.get(case, {}))
         ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
         fig.tight_layout()
         fig.savefig(os.path.join(directory, "pareto_%s.png" % case), dpi=110)
@@ -201,6 +242,8 @@ def main(directory):
     # Convergence: every resolution sweep with at least 3 sizes.
     groups = {}
     for r in rows:
+        if infos.get(r["case"], {}).get("no_order", "") != "":
+            continue  # no solution the grid converges to (an experiment, a pool at rest)
         if r["sweep"].startswith("resolution"):
             key = (r["case"], r["sweep"], r["seeding"] if r["case"] == "resting_pool" else transfer_label(r))
             if r["case"].startswith("poisson"):
@@ -222,23 +265,28 @@ def main(directory):
                 err = [floor_error(float(r[column])) for r in mine]
                 order = fitted_order(res, err)
                 ax.loglog(res, err, "o-", label="%s: order %.2f" % (name, order))
-            ax.set_xlabel("resolution")
-            ax.set_ylabel("error")
+            ax.set_xlabel("resolution [%s]" % infos.get(key[0], {}).get("resolution_unit", "cells"))
+            ax.set_ylabel("relative max-norm error" if len(measures) > 1
+                          else wrapped(error_label(infos.get(key[0], {})), 45), fontsize=7)
+            # The sizes themselves as ticks (log-axis minor labels ran together).
+            ax.set_xticks(res)
+            ax.xaxis.set_major_formatter(ticker.FormatStrFormatter("%g"))
+            ax.xaxis.set_minor_formatter(ticker.NullFormatter())
             ax.set_title("%s (%s, %s)" % key, fontsize=9)
             ax.grid(True, which="both", alpha=0.3)
             ax.legend(fontsize=7)
         for k in range(n, nrows * cols):
             axes[k // cols][k % cols].axis("off")
         fig.suptitle("tide study: convergence with fitted least-squares orders")
-        fig.tight_layout()
+        fig.tight_layout(rect=(0, 0, 1, 0.96))
         fig.savefig(os.path.join(directory, "convergence.png"), dpi=110)
         plt.close(fig)
     else:
         stale = os.path.join(directory, "convergence.png")
         if os.path.exists(stale):  # an earlier study's, in the same directory
             os.remove(stale)
-        print("study_plots: convergence.png not drawn: no resolution sweep here has 3 or more "
-              "sizes (a --quick study gives 2 to most cases)", file=sys.stderr)
+        print("study_plots: convergence.png not drawn: no resolution sweep of a converging case "
+              "here has 3 or more sizes (a --quick study gives 2 to most cases)", file=sys.stderr)
 
     # Martin & Moyce curves of the resolution sweeps: the case's no-slip walls (solid), the floor's
     # law of the wall (dashed) and the inviscid scene's free-slip walls (dash-dotted).
@@ -269,7 +317,7 @@ def main(directory):
         a2.set_xlim(0, 3.5)
         a2.set_ylim(0, 1.05)
         a1.set_xlabel("T = t sqrt(g/a) (simulation shifted by the documented gate delay)")
-        a2.set_xlabel("T = t sqrt(g/a)")
+        a2.set_xlabel("T = t sqrt(g/a) (shifted likewise)")
         a1.set_ylabel("surge front Z = z/a")
         a2.set_ylabel("column height H = h/a")
         for a in (a1, a2):

@@ -127,15 +127,19 @@ Runs the validation cases (apps/validation/: Martin & Moyce dam break, resting p
 Taylor-Green vortex viscous and inviscid, spin-down, pressure Poisson convergence with a free
 surface and with a solid, volume over the seed's scenes), each at a baseline and with one
 setting swept at a time (resolution, transfer, pressure solver, tolerance, CFL, threads,
-seeding), and writes DIR/study.csv, DIR/study.md, DIR/series/run_N.csv and PNG plots (error
-against wall time with the Pareto front per case, convergence with fitted orders) drawn by
-apps/study_plots.py with matplotlib.
+seeding), and writes DIR/study.csv, DIR/study.md, DIR/cases.csv, DIR/series/run_N.csv and
+PNG plots (error against wall time with the Pareto front per case, convergence with fitted
+orders) drawn by apps/study_plots.py with matplotlib. An earlier study's files of these names
+in DIR are removed first.
 
 options:
   --cases LIST            comma-separated, some of: martin_moyce, resting_pool, taylor_green,
                           taylor_green_inviscid, spin_down, poisson_free_surface,
-                          poisson_solid, volume (default: all)
-  --quick                 fewer and smaller runs (every case: 35 s to 2 minutes on 2 cores)
+                          poisson_solid, volume (every volume scene) or one of them:
+                          volume_dam_break, volume_dam_break_viscous,
+                          volume_double_dam_break, volume_water_drop (default: all)
+  --quick                 fewer and smaller runs (all cases: about 35 s on 2 cores; the
+                          full study about 11 minutes)
   --out DIR               output directory (default out/study)
   --source DIR            where configs/, tests/data/ and apps/study_plots.py are
                           (default: the working directory)

@@ -1028,11 +1028,19 @@ TEST_F(CliTest, StudyWritesItsCsvTablesAndPlots) {
 #else
   const int timeout_s = 120;
 #endif
+  // An earlier study's plot and series in the directory go; a file of another name stays.
+  const fs::path dir = work_ / "study";
+  fs::create_directories(dir / "series");
+  for (const fs::path& stale : {dir / "pareto_spin_down.png", dir / "series" / "run_99.csv",
+                                dir / "notes.txt"})
+    std::ofstream(stale) << "earlier\n";
   const Result r = tide({"study", "--quick", "--cases", "taylor_green_inviscid", "--source",
                          TIDE_SOURCE_DIR, "--out", "study"},
                         {}, timeout_s);
   ASSERT_EQ(r.status, 0) << r.err;
-  const fs::path dir = work_ / "study";
+  EXPECT_FALSE(fs::exists(dir / "pareto_spin_down.png"));
+  EXPECT_FALSE(fs::exists(dir / "series" / "run_99.csv"));
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));
   const Csv csv = read_csv(dir / "study.csv");
   for (const char* column : {"case", "sweep", "resolution", "transfer", "flip_ratio",
                              "pressure_solver", "tolerance", "cfl", "threads", "wall_s",
@@ -1069,6 +1077,28 @@ TEST_F(CliTest, StudyWritesItsCsvTablesAndPlots) {
   EXPECT_GE(on_front, 1u);
   EXPECT_LT(on_front, csv.rows.size());  // the sweep's slow, inaccurate runs are dominated
   EXPECT_EQ(on_front, marked_in_md);
+  // The front follows from the file's own values (as printed): a run is on it exactly when no
+  // run of the same seeding and no other model is at least as fast and as accurate and better
+  // in one.
+  const int seeding = csv.column("seeding"), overrides = csv.column("overrides");
+  for (const std::vector<std::string>& a : csv.rows) {
+    bool beaten = false;
+    for (const std::vector<std::string>& b : csv.rows) {
+      const double at = std::stod(a[wall]), ae = std::stod(a[error]);
+      const double bt = std::stod(b[wall]), be = std::stod(b[error]);
+      beaten = beaten || (&a != &b && b[seeding] == a[seeding] && b[overrides].empty() &&
+                          bt <= at && be <= ae && (bt < at || be < ae));
+    }
+    EXPECT_EQ(a[pareto] == "1", a[overrides].empty() && !beaten) << join(a, ",");
+  }
+  // What the case's numbers mean, for the plots' axes.
+  // (Quoted fields: the definitions hold commas.)
+  const std::vector<std::string> cases = lines_of(read_all(dir / "cases.csv"));
+  ASSERT_EQ(cases.size(), 2u);
+  EXPECT_EQ(cases[0], "case,resolution_unit,error,no_order");
+  EXPECT_TRUE(cases[1].starts_with("taylor_green_inviscid,\"cells per side\",\"")) << cases[1];
+  EXPECT_TRUE(contains(cases[1], "error = share of the kinetic energy lost")) << cases[1];
+  EXPECT_TRUE(cases[1].ends_with(",\"\"")) << cases[1];  // orders are fitted
   // The plots need /usr/bin/python3 with matplotlib (`make deps` installs it).
   if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0) {
     for (const char* png : {"study.png", "pareto_taylor_green_inviscid.png"}) {

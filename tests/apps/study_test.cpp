@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "apps/study.h"
@@ -22,6 +23,15 @@ TEST(StudyParetoFront, HoldsTheUndominatedRunsOfTheCasesOwnModelOnly) {
   };
   const std::vector<bool> front = pareto_front(runs);
   EXPECT_EQ(front, (std::vector<bool>{true, true, false, false, true, false}));
+}
+
+TEST(StudyParetoFront, ARunWithoutAFiniteErrorOrTimeIsOffItAndBeatsNone) {
+  const std::vector<StudyPoint> runs = {
+      {1.0, NAN, false},       // no error: beaten by none, yet not on the front
+      {2.0, 0.3, false},       // on the front
+      {INFINITY, 0.1, false},  // no time
+  };
+  EXPECT_EQ(pareto_front(runs), (std::vector<bool>{false, true, false}));
 }
 
 TEST(StudyParetoFront, IsEmptyWithOnlyOtherModelsAndKeepsASingleRun) {
