@@ -69,6 +69,9 @@ void level_set_mac(const MacGrid& grid, const Particles& particles, const Partic
   const double h = grid.min_cell_size();
   const double r = sp.radius_cells() * h;
   const Index nx = grid.nx(), ny = grid.ny();
+  // The farthest a point of a cell is from its centre: 0.71 h on square cells, more on cells of
+  // another aspect (h is the smaller side).
+  const double corner = 0.5 * grid.spacing().norm();
   // Cells within 2 rings of an occupied cell, each listed once, in increasing id. Marks are
   // set in parallel (a cell marked by two occupied cells gets the same 1 twice: atomic stores,
   // no race), and collected in order. The loops read the bins and the marks through local
@@ -105,11 +108,11 @@ void level_set_mac(const MacGrid& grid, const Particles& particles, const Partic
     bool deep = occupied(i, j);
     for (Index dj = -1; dj <= 1 && deep; ++dj)
       for (Index di = -1; di <= 1 && deep; ++di) deep = occupied(i + di, j + dj);
-    if (deep) {  // only the sign matters here: a particle of the cell is closer than r
-      double best2 = h * h;
+    if (deep) {  // only the sign matters here: a particle of the cell is within `corner`
+      double best2 = std::max(h * h, corner * corner);
       for (Index q = start[c]; q < start[c + 1]; ++q)
         best2 = std::min(best2, (position[order[q]] - xc).squaredNorm());
-      out[c] = std::sqrt(best2) - std::max(r, 0.75 * h);
+      out[c] = std::sqrt(best2) - std::max({r, 0.75 * h, 1.01 * corner});
       return;
     }
     // The 5 x 5 block of cells around c holds every particle within 2.5 h of its centre.

@@ -15,8 +15,9 @@
 // Work is proportional to the particles: only cells within 2 cells of a particle are visited,
 // and phi is exact there (clamped to 2.5 h - r, positive, beyond). Deep inside the liquid (a
 // cell whose 3 x 3 block all holds particles) phi is only guaranteed negative: it is the
-// distance to the cell's own nearest particle minus max(r, 0.75 h) (a particle of the cell is
-// within 0.71 h of its centre); no interface fraction ever reads it.
+// distance to the cell's own nearest particle minus max(r, 0.75 h, 1.01 c), where c is half
+// the cell's diagonal (0.71 h on square cells, more on others), the farthest a particle of
+// the cell can be from its centre; no interface fraction ever reads it.
 //
 // Inside colliders: a cell whose centre is in a collider and that has an open face (fluid
 // fraction > 0) to a liquid cell is marked liquid (phi = -h/2), as Batty extends the liquid into

@@ -163,6 +163,29 @@ TEST(LiquidLevelSet, NearestSignIsNegativeExactlyWhereAParticleIsWithinTheRadius
   EXPECT_GT(liquid, 300);
 }
 
+// Cells three times as wide as tall, each holding one particle near a corner, 1.42 h_y from
+// its centre (h_y the smaller side): every cell is surrounded by liquid and must be liquid. The
+// deep-interior shortcut assumed a particle of the cell within 0.71 h of the centre; here it
+// is not, and the cells came out as air with either method.
+TEST(LiquidLevelSet, DeepCellsAreLiquidOnCellsOfAnyAspect) {
+  const MacGrid grid(kUnit, 12, 36);
+  const Vec2 h = grid.spacing();
+  Particles p;
+  for (CellId c = 0; c < grid.num_cells(); ++c)
+    p.push_back(grid.cell_center(c) + 0.45 * h, Vec2::Zero());
+  ParticleBins bins;
+  bin_particles(grid, p, bins);
+  const std::vector<bool> deep = deep_cells(grid, bins);
+  ASSERT_EQ(std::count(deep.begin(), deep.end(), true), grid.num_cells());
+  for (const LiquidSurfaceParams& method : {kNearest, kAveraged}) {
+    CellField phi;
+    liquid_level_set(grid, p, bins, build_solid_geometry(grid, {}), method, phi);
+    int air = 0;
+    for (CellId c = 0; c < grid.num_cells(); ++c) air += !(phi[c] < 0.0);
+    EXPECT_EQ(air, 0) << (method.method == SurfaceMethod::kNearest ? "nearest" : "averaged");
+  }
+}
+
 TEST(LiquidLevelSet, AveragedMatchesTheBruteForceKernelMeanOutsideTheDeepInterior) {
   // Contract (kAveraged, the default): exact (1e-12) on every non-deep cell; deep cells are
   // negative and hold the distance to the cell's own nearest particle minus r.
