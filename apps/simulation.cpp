@@ -80,7 +80,12 @@ FrameReport Simulation::advance_frame() {
     if (report.substeps >= config_.time.max_substeps)
       throw SimulationError("frame " + std::to_string(frame_) + ": more than time.max_substeps = " +
                             std::to_string(config_.time.max_substeps) + " substeps");
-    // A moving solid sets the pace too: it should not cross more than cfl cells per substep.
+    // A moving solid sets the pace too: it should not cross more than cfl cells per substep,
+    // at its speed now. The solids are normally where the last substep left them, at this very
+    // time; after the frame end's snap of the time, or a restored checkpoint, they are placed
+    // again, so that a resumed run paces its first substep as the uninterrupted one does.
+    if (moving_solids_ && solids_.time != state_.time)
+      solids_ = build_solid_geometry(*grid_, config_.colliders, config_.walls, state_.time);
     double speed = moving_solids_ ? std::max(state_.cfl_speed, solids_.max_solid_speed(*grid_))
                                   : state_.cfl_speed;
     // So does a source: the particles in it take its velocity during the substep, before any
@@ -190,6 +195,10 @@ void Simulation::restore(int frame, SimState state) {
   state_ = std::move(state);
   frame_ = frame;
   bin_particles(*grid_, state_.particles, state_.bins);
+  // Moving colliders where they are at the restored time (not at t = 0, where the scene's
+  // construction put them): for pictures of this state, and the next substep's pace.
+  if (moving_solids_)
+    solids_ = build_solid_geometry(*grid_, config_.colliders, config_.walls, state_.time);
 }
 
 StateMeasures Simulation::measure() const {

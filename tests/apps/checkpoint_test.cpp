@@ -139,11 +139,16 @@ const std::vector<std::vector<std::string>> kResumeCases{
     {"sources=[{box: {min: [0.0, 1.2], max: [0.2, 1.5]}, velocity: [2.0, 0.0], rate: 0.1}]",
      "drains=[{box: {min: [1.8, 0.0], max: [2.0, 0.5]}}]",
      "colliders=[{box: {min: [1.2, 0.2], max: [1.4, 0.6]}, angular_velocity: 2.0, "
-     "rotation_center: [1.3, 0.4]}]"}};
+     "rotation_center: [1.3, 0.4]}]"},
+    // A keyframed collider fast at t = 0 (10 m/s for 0.01 s) and at rest after: a resumed run
+    // that paced its first substep by the solids of t = 0 took a far shorter step than the
+    // uninterrupted one (found by a review; the geometry is state of the time, not the scene).
+    {"colliders=[{box: {min: [1.5, 0.0], max: [1.6, 0.3]}, "
+     "path: [[0, 0, 0, 0], [0.01, 0.1, 0, 0], [100, 0.1, 0, 0]]}]"}};
 
 std::string resume_case_name(const ::testing::TestParamInfo<std::vector<std::string>>& info) {
   static const char* names[] = {"Mic0", "Cg", "Mgpcg", "Cholmod", "ViscousPic", "ColdStartBlend", "Apic",
-                                "SourceDrainMovingCollider"};
+                                "SourceDrainMovingCollider", "FastStartingKeyframedCollider"};
   return names[info.index];
 }
 
