@@ -64,7 +64,8 @@ void draw_colour_bar(Image& image, const FrameLayout& l, const ColourScale& scal
   }
   // The quantity and unit, reading upwards, centred on the bar; where the bar is shorter than
   // the label (a wide, low domain) it may reach past the bar's ends but stays inside the
-  // picture, in smaller text if need be.
+  // picture, in smaller text if need be (a picture lower than the label at scale 1, 66 px for
+  // "speed [m/s]", cuts it at the bottom).
   const int label_x = static_cast<int>(bar.x1 + (kTickLabelOffset + 2.0) * s + tick_label_width(s));
   const int room = l.height - 2;  // a pixel clear at the top and bottom
   int label_scale = s;

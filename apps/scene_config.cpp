@@ -108,8 +108,8 @@ double exact_extent(double origin, double max) {
 // Where the values came from: the file name and the overrides applied to the tree.
 struct Sources {
   std::string file;
-  // (dotted key path, "--set KEY=VALUE"), in the order applied; a later override of a path
-  // replaces every earlier one at or below it.
+  // (dotted key path, origin: "--set KEY=VALUE" or the flag as typed, "--render jpg"), in the
+  // order applied; a later override of a path replaces every earlier one at or below it.
   std::vector<std::pair<std::string, std::string>> overrides;
 
   // The override that produced `path` (the longest key path that is a prefix of it), if any.
@@ -128,7 +128,7 @@ struct Sources {
     return found;
   }
 
-  // Where the value at `path` came from: its --set override, or FILE:LINE:COLUMN.
+  // Where the value at `path` came from: its override's origin, or FILE:LINE:COLUMN.
   std::string where(const YAML::Mark& mark, const std::string& path) const {
     if (const std::string* text = override_for(path)) return *text;
     if (!mark.is_null() && mark.line >= 0)

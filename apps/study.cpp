@@ -508,7 +508,9 @@ void run_study(const StudyOptions& options, std::ostream& log) {
   std::vector<StudyCase> cases = make_cases(options);  // before the output: a bad source writes nothing
   const std::filesystem::path out = options.out_dir;
   std::filesystem::create_directories(out / "series");
-  remove_earlier_outputs(out);
+  // An earlier study's files go once this one has a run to write (a bad --source fails in the
+  // first run, leaving them as they were).
+  bool cleared = false;
   std::vector<Row> rows;
   std::vector<std::string> measures;
   for (const StudyCase& c : cases) {
@@ -530,6 +532,10 @@ void run_study(const StudyOptions& options, std::ostream& log) {
       }
       for (const auto& kv : row.run.measures)
         if (std::find(measures.begin(), measures.end(), kv.first) == measures.end()) measures.push_back(kv.first);
+      if (!cleared) {
+        remove_earlier_outputs(out);
+        cleared = true;
+      }
       write_series(out / "series", row);
       rows.push_back(std::move(row));
     }

@@ -12,7 +12,8 @@
 //   DIR/*.png       plots by apps/study_plots.py (matplotlib, via /usr/bin/python3): error
 //                   against wall time per case with the Pareto front, and convergence plots.
 // Wall times come from one process on a shared machine: compare within one study. An earlier
-// study's files in DIR (these names) are removed first, so none is left from another study.
+// study's files in DIR (these names) are removed once the first run is done, so none is left
+// from another study (and a study that cannot start leaves them as they were).
 
 #include <iosfwd>
 #include <string>
@@ -22,7 +23,7 @@ namespace tide {
 
 struct StudyOptions {
   std::vector<std::string> cases;  // empty: all (study_case_names())
-  bool quick = false;              // fewer and smaller runs (all cases: about 35 s on 2 cores)
+  bool quick = false;              // fewer and smaller runs (all cases: about 35 s, 2 cores)
   std::string out_dir = "out/study";
   std::string source_dir = ".";    // where configs/, tests/data/ and apps/study_plots.py are
   std::string python = "/usr/bin/python3";  // runs apps/study_plots.py; "" skips the plots

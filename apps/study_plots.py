@@ -245,7 +245,7 @@ def main(directory):
         if infos.get(r["case"], {}).get("no_order", "") != "":
             continue  # no solution the grid converges to (an experiment, a pool at rest)
         if r["sweep"].startswith("resolution"):
-            key = (r["case"], r["sweep"], r["seeding"] if r["case"] == "resting_pool" else transfer_label(r))
+            key = (r["case"], r["sweep"], transfer_label(r))
             if r["case"].startswith("poisson"):
                 key = (r["case"], r["sweep"], "theta clamp %s" % r["min_surface_fraction"])
             groups.setdefault(key, []).append(r)

@@ -6,8 +6,9 @@
 //   inside a collider; kFarAway when there are no colliders).
 // - face_fluid_fraction: the fraction of each face's length outside every solid, in [0, 1]
 //   (the "u_weights" of [BBB07] Sec. 4). Faces on the domain boundary are walls: 0.
-// - near_solid_faces: faces whose centre is within one cell (the cell's extent along the
-//   normal) of a wall or collider, with the
+// - near_solid_faces: faces whose centre is within one cell of a wall or collider (h_x from a
+//   side wall, h_y from the floor or ceiling; for a collider's oblique normal n,
+//   hypot(n_x h_x, n_y h_y), h on square cells), with the
 //   outward solid normal there (for the friction law of the boundary stage).
 // - cut_solid_cells: cells whose centre is inside a collider yet open to the fluid through a
 //   face (the liquid level set is extended into them).

@@ -17,7 +17,11 @@
 // cell whose 3 x 3 block all holds particles) phi is only guaranteed negative: it is the
 // distance to the cell's own nearest particle minus max(r, 0.75 h, 1.01 c), where c is half
 // the cell's diagonal (0.71 h on square cells, more on others), the farthest a particle of
-// the cell can be from its centre; no interface fraction ever reads it.
+// the cell can be from its centre. On square cells (r >= 0.75 h > c) every occupied cell is
+// liquid, so no deep cell borders air and no interface fraction reads that value. On cells of
+// another aspect with r below c an occupied cell beside a deep one can come out as air (its
+// particles beyond r) and the interface between them reads the deep cell's value: such grids
+// want solver.surface.radius of at least c / h.
 //
 // Inside colliders: a cell whose centre is in a collider and that has an open face (fluid
 // fraction > 0) to a liquid cell is marked liquid (phi = -h/2), as Batty extends the liquid into

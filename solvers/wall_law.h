@@ -23,7 +23,8 @@
 // but the flow above the face has no resolved layer, so the stress for the face's speed is
 // overestimated). It does not model the layer above the first face (no turbulent viscosity).
 // The first row is found by distance: a tangential face closer to the wall than its own length
-// (the cell spacing along the wall's normal), so on cells of any aspect and on graded grids.
+// (the cell spacing along the wall's normal), so on cells of any aspect. (A graded grid, the
+// quadtree still to come, would need the spacing of the cells at the wall instead.)
 // [S61] D. B. Spalding, "A single formula for the law of the wall", J. Appl. Mech. 28 (1961)
 // 455-458.
 

@@ -128,9 +128,9 @@ Taylor-Green vortex viscous and inviscid, spin-down, pressure Poisson convergenc
 surface and with a solid, volume over the seed's scenes), each at a baseline and with one
 setting swept at a time (resolution, transfer, pressure solver, tolerance, CFL, threads,
 seeding), and writes DIR/study.csv, DIR/study.md, DIR/cases.csv, DIR/series/run_N.csv and
-PNG plots (error against wall time with the Pareto front per case, convergence with fitted
-orders) drawn by apps/study_plots.py with matplotlib. An earlier study's files of these names
-in DIR are removed first.
+PNG plots (error against wall time with the Pareto front per case and seeding, convergence
+with fitted orders) drawn by apps/study_plots.py with matplotlib. An earlier study's files of
+these names in DIR are removed once the first run is done.
 
 options:
   --cases LIST            comma-separated, some of: martin_moyce, resting_pool, taylor_green,
@@ -138,8 +138,8 @@ options:
                           poisson_solid, volume (every volume scene) or one of them:
                           volume_dam_break, volume_dam_break_viscous,
                           volume_double_dam_break, volume_water_drop (default: all)
-  --quick                 fewer and smaller runs (all cases: about 35 s on 2 cores; the
-                          full study about 11 minutes)
+  --quick                 fewer and smaller runs (all cases: about 35 s on 2 cores with
+                          nothing else running; the full study about 9 minutes)
   --out DIR               output directory (default out/study)
   --source DIR            where configs/, tests/data/ and apps/study_plots.py are
                           (default: the working directory)

@@ -26,6 +26,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <initializer_list>
 #include <regex>
 #include <sstream>
@@ -1018,16 +1019,57 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep) 
   return all;
 }
 
+// A quick study of one case takes a few seconds in a Release build; under the sanitizers about
+// 40 times that.
+#if TIDE_SANITIZED
+constexpr int kStudyTimeoutS = 1200;
+#else
+constexpr int kStudyTimeoutS = 120;
+#endif
+
+// The resting pool's two seedings are two problems (lattice at round-off, jittered six decades
+// above): each has a front of its own, and a wrong --source fails before an earlier study's
+// files in DIR are touched.
+TEST_F(CliTest, StudyDrawsAFrontPerSeedingAndAWrongSourceLeavesAnEarlierStudy) {
+  const int timeout_s = kStudyTimeoutS;
+  const fs::path dir = work_ / "pool_study";
+  fs::create_directories(dir);
+  std::ofstream(dir / "study.csv") << "earlier\n";
+  std::ofstream(dir / "pareto_resting_pool.png") << "earlier\n";
+  fs::create_directories(work_ / "empty_source");
+  const Result bad = tide({"study", "--quick", "--cases", "resting_pool", "--source",
+                           (work_ / "empty_source").string(), "--out", "pool_study"},
+                          {}, timeout_s);
+  EXPECT_EQ(bad.status, 2) << bad.err;
+  EXPECT_EQ(read_all(dir / "study.csv"), "earlier\n");
+  EXPECT_TRUE(fs::exists(dir / "pareto_resting_pool.png"));
+
+  const Result r = tide({"study", "--quick", "--cases", "resting_pool", "--source",
+                         TIDE_SOURCE_DIR, "--out", "pool_study", "--python", ""},
+                        {}, timeout_s);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "pareto_resting_pool.png"));  // the earlier study's
+  const Csv csv = read_csv(dir / "study.csv");
+  const int seeding = csv.column("seeding"), pareto = csv.column("pareto");
+  std::map<std::string, int> rows, on_front;
+  for (const std::vector<std::string>& row : csv.rows) {
+    ++rows[row[seeding]];
+    on_front[row[seeding]] += row[pareto] == "1";
+  }
+  ASSERT_GE(rows["lattice"], 2);
+  ASSERT_GE(rows["jittered"], 2);
+  EXPECT_GE(on_front["lattice"], 1);
+  EXPECT_GE(on_front["jittered"], 1);  // with one front over both, none was
+  const std::string md = read_all(dir / "study.md");
+  EXPECT_TRUE(contains(md, "No convergence order is fitted")) << md;
+  EXPECT_FALSE(contains(md, "Fitted order")) << md;
+}
+
 // `tide study` end to end on its quickest case (taylor_green_inviscid --quick: 11 runs, a few
 // seconds): the files the issue names, every setting and measure as a column, and the blend
 // ratio only on flip rows (pic and apic read 0, as the scene keys require).
 TEST_F(CliTest, StudyWritesItsCsvTablesAndPlots) {
-  // 15 runs, 4 s in a Release build; under the sanitizers about 40 times that.
-#if TIDE_SANITIZED
-  const int timeout_s = 1200;
-#else
-  const int timeout_s = 120;
-#endif
+  const int timeout_s = kStudyTimeoutS;  // 15 runs, 4 s in a Release build
   // An earlier study's plot and series in the directory go; a file of another name stays.
   const fs::path dir = work_ / "study";
   fs::create_directories(dir / "series");
@@ -1089,7 +1131,8 @@ TEST_F(CliTest, StudyWritesItsCsvTablesAndPlots) {
       beaten = beaten || (&a != &b && b[seeding] == a[seeding] && b[overrides].empty() &&
                           bt <= at && be <= ae && (bt < at || be < ae));
     }
-    EXPECT_EQ(a[pareto] == "1", a[overrides].empty() && !beaten) << join(a, ",");
+    const bool finite = std::isfinite(std::stod(a[wall])) && std::isfinite(std::stod(a[error]));
+    EXPECT_EQ(a[pareto] == "1", a[overrides].empty() && finite && !beaten) << join(a, ",");
   }
   // What the case's numbers mean, for the plots' axes.
   // (Quoted fields: the definitions hold commas.)
