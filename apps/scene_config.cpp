@@ -521,6 +521,8 @@ struct ReadState {
   std::array<std::optional<Field>, 4> wall_slip;  // boundary.<wall>.slip, in WallMaterials order
   std::vector<Field> region_fields;    // fluid_regions[i], parallel to config.fluid_regions
   std::vector<Field> collider_fields;  // colliders[i], parallel to config.colliders
+  std::vector<Field> source_fields;    // sources[i], parallel to config.step.sources.sources
+  std::vector<Field> drain_fields;     // drains[i], parallel to config.step.sources.drains
   ShapeBudget shape_budget;            // shared by fluid_regions and colliders
 };
 
@@ -1065,8 +1067,11 @@ std::vector<KeySpec> build_key_specs() {
                  c.step.sources.sources.clear();
                  if (f.node.IsNull()) return;
                  if (!f.node.IsSequence()) f.fail("got " + describe(f.node), "a list of shapes");
-                 for (std::size_t i = 0; i < f.node.size(); ++i)
+                 st.source_fields.clear();
+                 for (std::size_t i = 0; i < f.node.size(); ++i) {
                    c.step.sources.sources.push_back(read_source_entry(f.element(i), st.shape_budget));
+                   st.source_fields.push_back(f.element(i));
+                 }
                },
                [](const SceneConfig& c) {
                  if (c.step.sources.sources.empty()) return std::string("[]");
@@ -1088,8 +1093,11 @@ std::vector<KeySpec> build_key_specs() {
                  c.step.sources.drains.clear();
                  if (f.node.IsNull()) return;
                  if (!f.node.IsSequence()) f.fail("got " + describe(f.node), "a list of shapes");
-                 for (std::size_t i = 0; i < f.node.size(); ++i)
+                 st.drain_fields.clear();
+                 for (std::size_t i = 0; i < f.node.size(); ++i) {
                    c.step.sources.drains.push_back(read_shape_entry(f.element(i), {}, nullptr, 0, st.shape_budget));
+                   st.drain_fields.push_back(f.element(i));
+                 }
                },
                [](const SceneConfig& c) {
                  if (c.step.sources.drains.empty()) return std::string("[]");
@@ -1314,6 +1322,10 @@ void finish(SceneConfig& config, const ReadState& state) {
     require_overlap(config.fluid_regions[i].shape, state.region_fields[i], "region");
   for (std::size_t i = 0; i < config.colliders.size(); ++i)
     require_overlap(collider_shape_at(config.colliders[i], 0.0), state.collider_fields[i], "collider");
+  for (std::size_t i = 0; i < config.step.sources.sources.size(); ++i)
+    require_overlap(config.step.sources.sources[i].shape, state.source_fields[i], "source");
+  for (std::size_t i = 0; i < config.step.sources.drains.size(); ++i)
+    require_overlap(config.step.sources.drains[i], state.drain_fields[i], "drain");
   // A region that would seed no particle: covered by colliders, or too thin for the particle
   // spacing. Walks the seeder's own candidate points, stopping at the first that seeds.
   const Vec2 h = d.size().cwiseQuotient(Vec2(static_cast<double>(config.grid.resolution[0]),
@@ -1339,6 +1351,19 @@ void finish(SceneConfig& config, const ReadState& state) {
           "a region at least one particle spacing across, or a finer resolution");
     }
   }
+  // A source inside colliders that never move would never emit (one a moving collider covers
+  // at the start may be uncovered later).
+  std::vector<Shape> static_colliders;
+  for (const Collider& c : config.colliders)
+    if (c.motion.is_static()) static_colliders.push_back(c.shape);
+  if (!static_colliders.empty())
+    for (std::size_t i = 0; i < config.step.sources.sources.size(); ++i)
+      if (probe_region_seeding(d, h, FluidRegion{config.step.sources.sources[i].shape, Vec2::Zero()},
+                               static_colliders, config.particles) ==
+          RegionSeeding::kAllInColliders)
+        state.source_fields[i].fail(
+            "the source lies entirely inside colliders that do not move, so it would never emit",
+            "a source with some room outside every collider");
 }
 
 std::string read_file_text(const std::filesystem::path& file) {

@@ -182,6 +182,16 @@ const std::vector<BadScene>& bad_scenes() {
        "fluid_regions[0]", {"lies outside the domain [0.0, 0.0] .. [1.0, 1.0]"}},
       {"collider_outside_domain", "colliders:\n  - {circle: {center: [5, 5], radius: 0.5}}\n", 2,
        5, "colliders[0]", {"lies outside the domain", "a collider that overlaps the domain"}},
+      // A source or drain that can never act (it ran, emitting or removing nothing, exit 0).
+      {"source_outside_domain",
+       "sources:\n  - {box: {min: [3, 3], max: [4, 4]}, velocity: [0, -1], rate: 0.1}\n", 2, 5,
+       "sources[0]", {"the source", "lies outside the domain", "a source that overlaps the domain"}},
+      {"drain_outside_domain", "drains:\n  - {box: {min: [3, 3], max: [4, 4]}}\n", 2, 5,
+       "drains[0]", {"the drain", "lies outside the domain", "a drain that overlaps the domain"}},
+      {"source_inside_a_static_collider",
+       "sources:\n  - {box: {min: [0.1, 0.1], max: [0.2, 0.2]}, velocity: [0, -1], rate: 0.1}\n"
+       "colliders:\n  - {box: {min: [0, 0], max: [0.3, 0.3]}}\n",
+       2, 5, "sources[0]", {"entirely inside colliders that do not move", "would never emit"}},
       // The 33rd union's list: 16 characters of "fluid_regions: [", 9 of "{union: [" per level.
       {"nested_too_deep", nested_union(40), 1, 16 + 9 * 32 + 9, nested_union_path(32),
        {"nested more than 32 levels deep"}},
