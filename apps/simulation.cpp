@@ -78,8 +78,11 @@ FrameReport Simulation::advance_frame() {
   }
   while (state_.time < frame_end * (1.0 - 1e-12)) {
     if (report.substeps >= config_.time.max_substeps)
-      throw SimulationError("frame " + std::to_string(frame_) + ": more than time.max_substeps = " +
-                            std::to_string(config_.time.max_substeps) + " substeps");
+      throw SimulationError("frame " + std::to_string(frame_) + ", substep " +
+                            std::to_string(report.substeps + 1) +
+                            ", stage time step: more than time.max_substeps = " +
+                            std::to_string(config_.time.max_substeps) +
+                            " substeps in the frame (raise time.max_substeps or time.cfl)");
     // A moving solid sets the pace too: it should not cross more than cfl cells per substep,
     // at its speed now. The solids are normally where the last substep left them, at this very
     // time; after the frame end's snap of the time, or a restored checkpoint, they are placed

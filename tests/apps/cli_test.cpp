@@ -573,6 +573,16 @@ TEST_F(CliTest, NonConvergenceFailExitsThreeNamingFrameSubstepAndStage) {
   EXPECT_TRUE(temp_files(out).empty());
 }
 
+// Too many substeps is a failure of the time step, named as the others are.
+TEST_F(CliTest, TooManySubstepsExitsThreeNamingFrameSubstepAndStage) {
+  const Result r = tide({"run", kDamBreak, "--frames", "3", "--out", (work_ / "substeps").string(),
+                         "--set", kSmall, "--set", "time.max_substeps=1", "--quiet"});
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("frame [0-9]+, substep 2, stage time step")))
+      << r.err;
+  EXPECT_TRUE(contains(r.err, "time.max_substeps = 1")) << r.err;
+}
+
 TEST_F(CliTest, NonConvergenceWarnContinuesAndFlagsStats) {
   const fs::path out = work_ / "warn";
   const Result r = tide({"run", kDamBreak, "--frames", "2", "--out", out.string(), "--set", kSmall,
