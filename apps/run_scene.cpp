@@ -196,6 +196,14 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
   }
   summary.wall_s = wall.elapsed_ms() / 1000.0;
   summary.interrupted = interrupted();
+  if (summary.interrupted != 0 && summary.frames == frames) {
+    // The signal came during the last frame, which was finished and written: the run is
+    // complete, and ends as one (a checkpoint to resume from would have nothing left to do).
+    log << (tty ? "\n" : "") << "tide: interrupted during the last frame; the run is complete\n";
+    summary.interrupted = 0;
+  }
+  // From here on (the video) Ctrl-C stops the process at once, as it would any other command.
+  interrupts.reset();
   if (summary.interrupted != 0) {
     // The frame in progress was finished and written; the state after it is the checkpoint.
     if (checkpointed != summary.frames)

@@ -195,6 +195,30 @@ INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, ::testing::Values(SIGINT, SIGTERM),
                            return std::string(info.param == SIGINT ? "Sigint" : "Sigterm");
                          });
 
+// A signal during the last frame: that frame is finished and written as always, and the run,
+// complete, ends as a complete run (exit 0, no checkpoint; its video, if asked for, is made).
+TEST_F(RunRecovery, ASignalDuringTheLastFrameEndsTheRunAsComplete) {
+  const fs::path dir = root_ / "last";
+  // One frame of a million-particle scene at a quarter of its cells: about half a second.
+  const pid_t pid = start({"run", std::string(TIDE_SOURCE_DIR) + "/configs/large_dam_break.yaml",
+                           "--frames", "1", "--out", dir.string(), "--set",
+                           "domain.resolution=[512,512]", "--particle-format", "none"});
+  ASSERT_GT(pid, 0);
+  // Frame 0 is written before frame 1 starts.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline &&
+         !(fs::exists(dir / "stats.csv") && stats_rows(dir) >= 1))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  const int status = wait_for(pid);
+  const std::string err = read_all(root_ / "stderr.txt");
+  ASSERT_EQ(status, 0) << err;
+  EXPECT_TRUE(contains(err, "interrupted during the last frame; the run is complete")) << err;
+  EXPECT_EQ(stats_rows(dir), 2);  // frames 0 and 1
+  EXPECT_FALSE(fs::exists(dir / "checkpoints") && !files_in(dir / "checkpoints").empty());
+  EXPECT_TRUE(temp_files(dir).empty());
+}
+
 // ---------------------------------------------------------------------------------------------
 // Periodic checkpoints
 
