@@ -84,9 +84,9 @@ FrameReport Simulation::advance_frame() {
                             std::to_string(config_.time.max_substeps) +
                             " substeps in the frame (raise time.max_substeps or time.cfl)");
     // A moving solid sets the pace too: it should not cross more than cfl cells per substep,
-    // at its speed now. The solids are normally where the last substep left them, at this very
-    // time; after the frame end's snap of the time, or a restored checkpoint, they are placed
-    // again, so that a resumed run paces its first substep as the uninterrupted one does.
+    // at its speed now. The solids are where the last substep placed them, at this very time;
+    // only a restored checkpoint's (built at t = 0 with the scene) are placed again here, so
+    // that a resumed run paces its first substep as the uninterrupted one does.
     if (moving_solids_ && solids_.time != state_.time)
       solids_ = build_solid_geometry(*grid_, config_.colliders, config_.walls, state_.time);
     double speed = moving_solids_ ? std::max(state_.cfl_speed, solids_.max_solid_speed(*grid_))
@@ -102,9 +102,13 @@ FrameReport Simulation::advance_frame() {
                           (config_.step.advection_reflection ? 2.0 : 1.0);
     const double dt = next_substep(frame_end - state_.time, cfl_dt);
     // Moving colliders where they are at the end of the substep: the projection makes the
-    // fluid's normal velocity theirs, and advected particles are kept out of them there.
+    // fluid's normal velocity theirs, and advected particles are kept out of them there. The
+    // end as the time will read after the substep (the frame end itself for the last one, to
+    // which the snap below rounds the sum).
+    double t_end = state_.time + dt;
+    if (frame_end - t_end < 1e-12 * frame_end) t_end = frame_end;
     if (moving_solids_)
-      solids_ = build_solid_geometry(*grid_, config_.colliders, config_.walls, state_.time + dt);
+      solids_ = build_solid_geometry(*grid_, config_.colliders, config_.walls, t_end);
     ++report.substeps;
     const std::string where =
         "frame " + std::to_string(frame_) + ", substep " + std::to_string(report.substeps);
