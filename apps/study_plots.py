@@ -143,11 +143,11 @@ def pareto_panel(ax, case, rows, label_points, info):
                        **({"facecolors": "none", "edgecolors": "C7"} if variant else {}))
     fronts = pareto(rows)
     for k, line in enumerate(fronts):
-        ax.plot([max(r["wall_s"], 1e-4) for r in line], [floor_error(r["error"]) for r in line],
-                "k-", lw=1.2, alpha=0.7,
+        xs = [max(r["wall_s"], 1e-4) for r in line]
+        ys = [floor_error(r["error"]) for r in line]
+        ax.plot(xs, ys, "k-", lw=1.2, alpha=0.7,
                 label=("Pareto front" + (" per seeding" if len(fronts) > 1 else "")) if k == 0 else None)
-        ax.scatter([max(r["wall_s"], 1e-4) for r in line], [floor_error(r["error"]) for r in line],
-                   facecolors="none", edgecolors="k", s=90, lw=1.2)
+        ax.scatter(xs, ys, facecolors="none", edgecolors="k", s=90, lw=1.2)
     front = [r for line in fronts for r in line]
     ax.set_xscale("log")
     ax.set_yscale("log")
