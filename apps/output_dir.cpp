@@ -1,6 +1,8 @@
 #include "apps/output_dir.h"
 
 #include <algorithm>
+#include <fstream>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,14 @@ bool is_frame_file(const fs::path& p, const char* extension) {
   const std::string stem = p.stem().string();
   return p.extension() == extension && !stem.empty() &&
          std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// The value of a string of 1 to 9 decimal digits; -1 for anything else.
+int digits_value(const std::string& text) {
+  if (text.empty() || text.size() > 9 ||
+      !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return -1;
+  return std::stoi(text);
 }
 
 std::vector<fs::path> entries(const fs::path& dir) {
@@ -68,13 +78,32 @@ void clear_previous_run(const fs::path& dir) {
   clear_folder(dir / "checkpoints", [](const fs::path& p) { return is_frame_file(p, ".ckpt"); });
 }
 
-void remove_temporaries(const fs::path& dir) {
+}  // namespace
+
+void remove_temporary_files(const fs::path& dir) {
   for (const fs::path& folder : {dir, dir / "particles", dir / "frames", dir / "checkpoints"})
     for (const fs::path& p : entries(folder))
       if (fs::is_regular_file(p) && is_temporary(p)) remove_file(p);
 }
 
-}  // namespace
+int last_written_frame(const fs::path& dir) {
+  int last = -1;
+  auto take = [&](const fs::path& folder, std::initializer_list<const char*> extensions) {
+    for (const fs::path& p : entries(folder))
+      for (const char* extension : extensions)
+        if (fs::is_regular_file(p) && is_frame_file(p, extension))
+          last = std::max(last, digits_value(p.stem().string()));
+  };
+  take(dir / "particles", {".vtp", ".csv"});
+  take(dir / "frames", {".png"});
+  take(dir / "checkpoints", {".ckpt"});
+  // stats.csv: the frame column of the last row (the first field of the last non-empty line).
+  std::ifstream in(dir / "stats.csv");
+  std::string line, row;
+  for (bool header = true; std::getline(in, line); header = false)
+    if (!header && !line.empty()) row = line;
+  return std::max(last, digits_value(row.substr(0, row.find(','))));
+}
 
 void prepare_output_dir(const fs::path& dir, OutputDirMode mode) {
   const std::string where = "output.dir '" + dir.string() + "'";
@@ -103,7 +132,6 @@ void prepare_output_dir(const fs::path& dir, OutputDirMode mode) {
     case OutputDirMode::kResume:
       if (!is_run)
         throw InputError("--resume " + dir.string() + ": not a run directory (no scene.yaml)");
-      remove_temporaries(dir);
       break;
   }
   fs::create_directories(dir, ec);

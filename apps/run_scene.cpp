@@ -103,13 +103,24 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
   StatsTable stats(stats_columns());
   std::optional<Checkpoint> checkpoint;
   if (resume) {
+    // A resume continues a run and never shortens it: the earlier run's files after the new
+    // last frame would stay in DIR beside a stats.csv that ends before them.
+    const int written = last_written_frame(dir);
+    if (written > config.time.frames)
+      throw InputError("--resume " + dir.string() + ": the run there has written frames up to " +
+                       std::to_string(written) + ", past time.frames = " +
+                       std::to_string(config.time.frames) +
+                       "; a resume only continues a run (pass --frames " + std::to_string(written) +
+                       " or more, or rerun it shorter: tide run " + (dir / "scene.yaml").string() +
+                       " --frames " + std::to_string(config.time.frames) + " --out NEW_DIR)");
     // The newest good checkpoint; stats.csv keeps its rows up to it, later frames are redone.
-    // Both are checked before anything in DIR is written.
+    // Both are checked before anything in DIR is changed.
     checkpoint = load_resume_checkpoint(dir, sim, log);
     if (!stats.restore_rows(read_file(dir / "stats.csv"), checkpoint->frame))
       throw InputError("--resume " + dir.string() + ": " + (dir / "stats.csv").string() +
                        " does not hold the rows of frames 0.." + std::to_string(checkpoint->frame) +
                        " under this version's header");
+    remove_temporary_files(dir);
   }
   try {
     if (format != ParticleFormat::kNone) fs::create_directories(dir / "particles");

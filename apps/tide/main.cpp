@@ -75,7 +75,8 @@ options:
 usage: tide run --resume DIR [--frames N] [--threads N] [--quiet]
   continues the run in DIR from its newest good checkpoint (DIR/checkpoints/NNNNN.ckpt), with
   DIR/scene.yaml as it is: the frames after the checkpoint come out bit-for-bit as in an
-  uninterrupted run. --frames N runs to frame N instead of the scene's time.frames.
+  uninterrupted run. --frames N runs to frame N instead of the scene's time.frames (not
+  before the newest frame DIR holds: a resume never shortens a run).
 
 writes DIR/scene.yaml (the resolved scene), DIR/stats.csv (one row per frame) and
 DIR/particles/NNNNN.vtp (or .csv) for every output.every-th frame, frame 0 the initial state;

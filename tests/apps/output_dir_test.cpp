@@ -1,7 +1,8 @@
 // The output directory rules of `tide run` (apps/output_dir.h): a new run refuses a directory
 // that holds anything, --force deletes exactly a previous run's files (so no stale frame or
-// checkpoint survives) and nothing else, --resume needs a run directory and only sweeps away
-// leftover temporary files.
+// checkpoint survives) and nothing else, --resume needs a run directory and changes nothing
+// in it; remove_temporary_files sweeps away only leftover temporary files, and
+// last_written_frame finds the newest frame any of a run's files holds.
 
 #include "apps/output_dir.h"
 
@@ -109,16 +110,39 @@ TEST_F(OutputDir, ForceIntoADirectoryThatIsNoRunDeletesNothing) {
   EXPECT_EQ(listing(), (std::vector<std::string>{"particles", "particles/00000.vtp", "stats.csv"}));
 }
 
-TEST_F(OutputDir, ResumeNeedsARunAndSweepsOnlyTemporaryFiles) {
+TEST_F(OutputDir, ResumeNeedsARunAndChangesNothingAndTheSweepTakesOnlyTemporaryFiles) {
   touch("notes.txt");
   EXPECT_NE(refusal([&] { prepare_output_dir(dir_, OutputDirMode::kResume); })
                 .find("not a run directory (no scene.yaml)"),
             std::string::npos);
   make_previous_run();
+  const std::vector<std::string> before = listing();
   prepare_output_dir(dir_, OutputDirMode::kResume);
+  EXPECT_EQ(listing(), before) << "the resume's checks come before any change";
+  remove_temporary_files(dir_);
   const std::vector<std::string> left = listing();
-  EXPECT_EQ(left.size(), 12u);
+  EXPECT_EQ(left.size(), before.size() - 2);
   for (const std::string& f : left) EXPECT_EQ(f.find(".tmp."), std::string::npos) << f;
+}
+
+TEST_F(OutputDir, TheLastWrittenFrameIsTheNewestOfAnyOfTheRunsFiles) {
+  EXPECT_EQ(last_written_frame(dir_), -1) << "no directory";
+  touch("notes.txt");
+  touch("particles/00099.vtp.tmp.5");  // a temporary file is no frame
+  touch("frames/0001x.png");
+  EXPECT_EQ(last_written_frame(dir_), -1);
+  touch("particles/00003.csv");
+  EXPECT_EQ(last_written_frame(dir_), 3);
+  touch("frames/00007.png");
+  EXPECT_EQ(last_written_frame(dir_), 7);
+  touch("checkpoints/00005.ckpt");
+  EXPECT_EQ(last_written_frame(dir_), 7);
+  std::ofstream(dir_ / "stats.csv") << "frame,time\n0,0\n1,0.1\n11,1.1\n\n";
+  EXPECT_EQ(last_written_frame(dir_), 11) << "stats.csv's last row";
+  std::ofstream(dir_ / "stats.csv") << "frame,time\n0,0\n1,0.";  // cut short in its last row
+  EXPECT_EQ(last_written_frame(dir_), 7);
+  touch("particles/0000000000000000000042.vtp");  // more digits than a frame number has
+  EXPECT_EQ(last_written_frame(dir_), 7);
 }
 
 TEST_F(OutputDir, AFileInTheWayIsRefused) {

@@ -266,16 +266,40 @@ TEST_F(RunRecovery, ADamagedCheckpointIsRefusedAndNothingChanges) {
   }
   const std::string stats_before = read_all(dir / "stats.csv");
   const std::string scene_before = read_all(dir / "scene.yaml");
+  std::ofstream(dir / "particles" / "00003.csv.tmp.1") << "a killed run's leftover";
   EXPECT_EQ(tide({"run", "--resume", dir.string(), "--frames", "4"}), 2);
   EXPECT_EQ(lines_of(err_).size(), 1u) << err_;
   EXPECT_TRUE(contains(err_, ckpt.string() + ": corrupt payload (checksum")) << err_;
   EXPECT_EQ(read_all(dir / "stats.csv"), stats_before);
   EXPECT_EQ(read_all(dir / "scene.yaml"), scene_before) << "not even time.frames changed";
-  EXPECT_EQ(files_in(dir / "particles"), (std::vector<std::string>{"00000.csv", "00001.csv", "00002.csv"}));
+  EXPECT_EQ(files_in(dir / "particles"),
+            (std::vector<std::string>{"00000.csv", "00001.csv", "00002.csv", "00003.csv.tmp.1"}))
+      << "not even a temporary file is deleted";
 
   fs::resize_file(ckpt, 20);
   EXPECT_EQ(tide({"run", "--resume", dir.string()}), 2);
   EXPECT_TRUE(contains(err_, "00002.ckpt: truncated")) << err_;
+}
+
+TEST_F(RunRecovery, AResumeNeverShortensARun) {
+  ASSERT_EQ(tide(run_args("run", 6, {"--set", "output.checkpoint_every=2"})), 0) << err_;
+  const fs::path dir = root_ / "run";
+  std::ofstream(dir / "stats.csv.tmp.1") << "a killed run's leftover";
+  const std::vector<std::string> particles = files_in(dir / "particles");
+  const std::string stats_before = read_all(dir / "stats.csv");
+  // Ending at frame 5 would leave particles/00006.csv beside a stats.csv that ends at 5.
+  EXPECT_EQ(tide({"run", "--resume", dir.string(), "--frames", "5"}), 2);
+  EXPECT_EQ(lines_of(err_).size(), 1u) << err_;
+  EXPECT_TRUE(contains(err_, "has written frames up to 6, past time.frames = 5")) << err_;
+  EXPECT_TRUE(contains(err_, "pass --frames 6 or more")) << err_;
+  EXPECT_EQ(files_in(dir / "particles"), particles);
+  EXPECT_EQ(read_all(dir / "stats.csv"), stats_before);
+  EXPECT_TRUE(fs::exists(dir / "stats.csv.tmp.1")) << "nothing in DIR changed";
+  // Continuing past it is a resume: it goes on from frame 6, and sweeps the leftover away.
+  ASSERT_EQ(tide({"run", "--resume", dir.string(), "--frames", "7"}), 0) << err_;
+  EXPECT_TRUE(contains(err_, "resuming from frame 6")) << err_;
+  EXPECT_FALSE(fs::exists(dir / "stats.csv.tmp.1"));
+  EXPECT_EQ(files_in(dir / "particles").size(), particles.size() + 1);
 }
 
 TEST_F(RunRecovery, ResumeTakesNoFlagThatWouldChangeTheRun) {
