@@ -1,6 +1,7 @@
 # apps/ is the only library that links yaml-cpp (config is parsed at the edge) and libpng.
 add_library(tide_app
   scene_config.cpp
+  memory_estimate.cpp
   name_suggestion.cpp
   output_files.cpp
   checkpoint.cpp

@@ -21,6 +21,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -32,6 +33,7 @@
 #include <string_view>
 #include <utility>
 
+#include "apps/memory_estimate.h"
 #include "apps/name_suggestion.h"
 #include "core/error.h"
 #include "solvers/linear_solver_registry.h"
@@ -518,6 +520,7 @@ struct ReadState {
   std::optional<Vec2> origin, size;
   std::optional<Field> origin_field, size_field;
   std::optional<Field> transfer, flip_ratio;
+  std::optional<Field> resolution, per_cell;  // domain.resolution, particles.per_cell
   std::array<std::optional<Field>, 4> wall_slip;  // boundary.<wall>.slip, in WallMaterials order
   std::vector<Field> region_fields;    // fluid_regions[i], parallel to config.fluid_regions
   std::vector<Field> collider_fields;  // colliders[i], parallel to config.colliders
@@ -769,9 +772,10 @@ std::vector<KeySpec> build_key_specs() {
                [](const SceneConfig& c) { return format_vec2(c.grid.domain.min); }});
   s.push_back({"domain.resolution", "[integer >= 1, integer >= 1]", "cells",
                "Cells along x and y (the finest level on a quadtree).",
-               [](const Field& f, SceneConfig& c, ReadState&) {
+               [](const Field& f, SceneConfig& c, ReadState& state) {
                  if (!f.node.IsSequence() || f.node.size() != 2)
                    f.fail("got " + describe(f.node), "a list of 2 integers");
+                 state.resolution = f;
                  for (std::size_t i = 0; i < 2; ++i)
                    c.grid.resolution[i] = static_cast<Index>(
                        read_integer(f.element(i), 1, std::numeric_limits<Index>::max(),
@@ -960,7 +964,8 @@ std::vector<KeySpec> build_key_specs() {
   // particles
   s.push_back({"particles.per_cell", "integer, a perfect square >= 1", "particles",
                "Particles seeded per grid cell (1, 4, 9, 16, ...).",
-               [](const Field& f, SceneConfig& c, ReadState&) {
+               [](const Field& f, SceneConfig& c, ReadState& state) {
+                 state.per_cell = f;
                  const int n = read_int(f, 1, "a positive perfect square (1, 4, 9, 16, ...)");
                  const int root = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
                  if (root * root != n)
@@ -1240,6 +1245,34 @@ void read_section(const Field& f, SceneConfig& config, ReadState& state) {
   }
 }
 
+// A scene whose grid and seeded particles cannot fit in this machine's memory is refused before
+// anything is allocated (apps/memory_estimate.h), naming the key that makes it so large.
+void check_fits_in_memory(const SceneConfig& config, const ReadState& state) {
+  const double physical = physical_memory_bytes();
+  if (!(physical > 0.0) || estimate_memory(config, /*cheap_bound=*/true).bytes <= physical) return;
+  const MemoryEstimate need = estimate_memory(config);
+  if (need.bytes <= physical) return;
+  const auto count = [](double n) {
+    char text[32];
+    std::snprintf(text, sizeof(text), n < 1e7 ? "%.0f" : "%.3g", n);
+    return std::string(text);
+  };
+  const double per_particle =
+      config.step.transfer == TransferScheme::kApic ? kBytesPerApicParticle : kBytesPerParticle;
+  const std::string counts = count(need.cells) + " cells at about " + count(kBytesPerCell) +
+                             " bytes each, " + count(need.particles) + " particles at about " +
+                             count(per_particle) + " bytes each";
+  const std::string what = "the scene needs about " + format_bytes(need.bytes) +
+                           " of memory at the start (" + counts + "), more than the " +
+                           format_bytes(physical) + " this machine has";
+  const bool grid_alone = need.cells * kBytesPerCell > physical;
+  const std::optional<Field>& at = grid_alone || !state.per_cell ? state.resolution : state.per_cell;
+  const std::string expected = grid_alone ? "a coarser domain.resolution"
+                                          : "fewer particles.per_cell or a coarser domain.resolution";
+  if (at) at->fail(what, expected);
+  throw InputError(config.source.string() + ": " + what + "; expected " + expected);
+}
+
 // Checks that span keys, after the whole tree is read.
 void finish(SceneConfig& config, const ReadState& state) {
   const GridConfig defaults;
@@ -1364,6 +1397,7 @@ void finish(SceneConfig& config, const ReadState& state) {
         state.source_fields[i].fail(
             "the source lies entirely inside colliders that do not move, so it would never emit",
             "a source with some room outside every collider");
+  check_fits_in_memory(config, state);
 }
 
 std::string read_file_text(const std::filesystem::path& file) {

@@ -54,6 +54,7 @@ tide_test_executable(tide_apps_tests
   apps/scene_config_test.cpp
   apps/output_files_test.cpp
   apps/output_dir_test.cpp
+  apps/memory_estimate_test.cpp
   apps/checkpoint_test.cpp
   apps/run_recovery_test.cpp
   apps/cli_test.cpp

@@ -151,6 +151,12 @@ const std::vector<BadScene>& bad_scenes() {
        "solver.pressure.tolerance", {"expected a number in (0, 1)"}},
       {"max_iterations_zero", "solver:\n  viscosity: {max_iterations: 0}\n", 2, 31,
        "solver.viscosity.max_iterations", {"expected an integer >= 1"}},
+      // 46340^2 per cell in a quarter of 64^2 cells: about 130 TB, beyond any machine.
+      {"per_cell_beyond_memory",
+       "fluid_regions:\n  - box: {min: [0, 0], max: [0.5, 0.5]}\nparticles:\n  per_cell: 2147395600\n",
+       4, 13, "particles.per_cell",
+       {"the scene needs about", "of memory at the start", "more than the", "this machine has",
+        "expected fewer particles.per_cell or a coarser domain.resolution"}},
       {"per_cell_not_square", "particles:\n  per_cell: 3\n", 2, 13, "particles.per_cell",
        {"not a perfect square"}},
       {"threads_negative", "threads: -2\n", 1, 10, "threads", {"expected an integer >= 0"}},
