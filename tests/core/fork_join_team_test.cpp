@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -70,6 +71,35 @@ TEST(ForkJoinTeam, ALoopOfMoreChunksThanAJobCountsRunsEveryIndexOnce) {
   std::size_t wrong = 0;
   for (std::size_t i = 0; i < n; ++i) wrong += hits[i] != 1;
   EXPECT_EQ(wrong, 0u);
+}
+
+// Against plain loops: integer-valued terms sum exactly in any order, so a block dropped, taken
+// twice or cut short changes the sum; the max and the kept indices are exact.
+TEST(ForkJoinTeam, ReductionsAndCollectsEqualPlainLoops) {
+  const std::size_t n = 100003;  // not a multiple of any block size used
+  auto integer_term = [](std::size_t i) { return static_cast<double>((i * 7919) % 1000); };
+  double sum = 0.0, max = -1.0;
+  std::vector<int> kept;
+  for (std::size_t i = 0; i < n; ++i) {
+    sum += integer_term(i);
+    max = std::max(max, term(i));
+    if (term(i) > 1e-4) kept.push_back(static_cast<int>(i));
+  }
+  std::vector<std::uint8_t> marks(n, 0);
+  std::vector<int> marked;
+  for (std::size_t i = 0; i < n; i += 1 + i % 13) {
+    marks[i] = 1;
+    marked.push_back(static_cast<int>(i));
+  }
+  for (int threads : {1, 2}) {
+    const ThreadLimit limit(threads);
+    const TeamRegion region;
+    for (std::size_t block : {std::size_t{512}, std::size_t{4096}, n + 1})
+      EXPECT_EQ(parallel_sum(n, integer_term, block, 1), sum) << threads << " threads, block " << block;
+    EXPECT_EQ(parallel_max(n, -1.0, term), max) << threads << " threads";
+    EXPECT_EQ(parallel_collect<int>(n, [](std::size_t i) { return term(i) > 1e-4; }, 1000), kept);
+    EXPECT_EQ(parallel_collect_marked<int>(marks.data(), n, 1000), marked) << threads << " threads";
+  }
 }
 
 TEST(ForkJoinTeam, ReductionsAndCollectsAreBitwiseTheSerialOnes) {

@@ -60,13 +60,57 @@ TEST(SolidGeometry, WallFacesAreClosedAndOpenFacesFarFromSolids) {
     EXPECT_EQ(s.face_fluid_fraction[f], wall ? 0.0 : 1.0);
   }
   EXPECT_EQ(s.wall_faces.size(), 4u * 8u);
-  // Near-solid faces: within one cell of a wall, open, with the wall's inward normal.
+  // Near-solid faces: exactly the open faces within one cell of a wall, each with the wall's
+  // inward normal.
+  std::size_t near = 0;
+  for (FaceId f = 0; f < g.num_faces(); ++f) {
+    const Vec2 x = g.face_center(f);
+    const double d = std::min({x.x(), 1 - x.x(), x.y(), 1 - x.y()});
+    near += s.face_fluid_fraction[f] > 0.0 && d < 0.125;
+  }
+  EXPECT_EQ(s.near_solid_faces.size(), near);
   for (const NearSolidFace& n : s.near_solid_faces) {
     const Vec2 x = g.face_center(n.face);
     const double d = std::min({x.x(), 1 - x.x(), x.y(), 1 - x.y()});
     EXPECT_LT(d, 0.125);
     EXPECT_NEAR(n.normal.norm(), 1.0, 1e-12);
   }
+}
+
+// The CFL step's bound on a moving solid's speed: exact for a translation and for a rotation
+// about the box's own centre (the corners are the fastest points), and never below the
+// fastest of a dense sample of the box's points when both combine.
+TEST(SolidGeometry, MaxSolidSpeedBoundsEveryPointOfTheMovingColliders) {
+  const MacGrid g(Box2{Vec2(0, 0), Vec2(2, 1)}, 16, 8);
+  const Shape box = Shape::box(Vec2(0.2, 0.3), Vec2(0.6, 0.5));  // centre (0.4, 0.4)
+  auto geometry = [&](const RigidVelocity& v) {
+    SolidGeometry s = build_solid_geometry(g, {box});
+    s.collider_velocity = {v};
+    return s;
+  };
+  auto fastest_point = [&](const RigidVelocity& v) {
+    double fastest = 0.0;
+    for (int i = 0; i <= 100; ++i)
+      for (int j = 0; j <= 100; ++j)
+        fastest = std::max(fastest, v.at(Vec2(0.2 + 0.004 * i, 0.3 + 0.002 * j)).norm());
+    return fastest;
+  };
+  EXPECT_EQ(build_solid_geometry(g, {box}).max_solid_speed(g), 0.0) << "at rest";
+  const RigidVelocity translation{Vec2(3.0, -4.0), 0.0, Vec2(0.4, 0.4)};
+  EXPECT_DOUBLE_EQ(geometry(translation).max_solid_speed(g), 5.0);
+  const RigidVelocity spin{Vec2::Zero(), -2.5, Vec2(0.4, 0.4)};
+  EXPECT_DOUBLE_EQ(geometry(spin).max_solid_speed(g), 2.5 * std::hypot(0.2, 0.1));
+  EXPECT_NEAR(geometry(spin).max_solid_speed(g), fastest_point(spin), 1e-12);
+  for (const RigidVelocity& v : {RigidVelocity{Vec2(1.0, 0.5), 3.0, Vec2(0.2, 0.3)},
+                                 RigidVelocity{Vec2(-0.3, 0.0), -7.0, Vec2(1.5, 0.9)}}) {
+    const double bound = geometry(v).max_solid_speed(g);
+    EXPECT_GE(bound, fastest_point(v));
+    EXPECT_LE(bound, v.velocity.norm() + std::abs(v.angular) * 1.5) << "reach within 1.5 m";
+  }
+  // An inverted collider (a container) is unbounded: the domain's corners stand in for it.
+  SolidGeometry container = build_solid_geometry(g, {Shape::circle(Vec2(1, 0.5), 0.45).inverted()});
+  container.collider_velocity = {RigidVelocity{Vec2::Zero(), 1.0, Vec2(1.0, 0.5)}};
+  EXPECT_DOUBLE_EQ(container.max_solid_speed(g), std::hypot(1.0, 0.5));
 }
 
 TEST(SolidGeometry, CircleFractionsIntegrateToTheCircleArea) {

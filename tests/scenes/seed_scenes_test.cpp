@@ -7,7 +7,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
+#include <string>
 
 #include "scenes/scene_test_util.h"
 
@@ -53,6 +55,43 @@ TEST_P(SeedScene, RunsAll480FramesFiniteInsideWithConstantCountAndVolumeWithin3P
               GetParam(), count, 100 * final_drift, 100 * worst_drift);
 }
 
+// The count the scene's own regions give, bounded from the strata: a stratum (a cell split
+// s x s, s = sqrt(per_cell)) whose centre lies deeper inside the liquid than its half-diagonal
+// lies wholly inside, and its particle is seeded wherever the jitter puts it; one whose centre
+// lies further outside than that has none. Only strata within a half-diagonal of the surface are
+// undecided (609 of the dam break's 10,404). The liquid is the union of the regions, inside the
+// domain and outside the colliders (signed distances, all exact for boxes and circles).
+TEST_P(SeedScene, ParticleCountIsTheStrataInsideTheRegions) {
+  const SceneConfig config = testing::bundled_scene(GetParam());
+  Simulation sim(config);
+  const int s = static_cast<int>(std::lround(std::sqrt(config.particles.per_cell)));
+  const Box2& d = config.grid.domain;
+  const Vec2 size = d.size();
+  const double dx = size.x() / (config.grid.resolution[0] * s);
+  const double dy = size.y() / (config.grid.resolution[1] * s);
+  const double half_diagonal = 0.5 * std::hypot(dx, dy);
+  std::size_t inside = 0, crossed = 0;
+  for (int j = 0; j < config.grid.resolution[1] * s; ++j)
+    for (int i = 0; i < config.grid.resolution[0] * s; ++i) {
+      const Vec2 x = d.min + Vec2((i + 0.5) * dx, (j + 0.5) * dy);
+      double liquid = std::numeric_limits<double>::infinity();  // < 0 inside the liquid
+      for (const FluidRegion& r : config.fluid_regions)
+        liquid = std::min(liquid, r.shape.signed_distance(x));
+      for (const Collider& c : config.colliders)
+        liquid = std::max(liquid, -c.shape.signed_distance(x));
+      if (liquid < -half_diagonal)
+        ++inside;
+      else if (liquid <= half_diagonal)
+        ++crossed;
+    }
+  const std::size_t n = sim.state().particles.size();
+  EXPECT_GE(n, inside);
+  EXPECT_LE(n, inside + crossed);
+  RecordProperty("strata_inside", std::to_string(inside));
+  RecordProperty("strata_crossed", std::to_string(crossed));
+}
+
+// The seed's own counts (its Table 1), which its seeding reached on the same regions.
 TEST_P(SeedScene, ParticleCountIsWithin5PercentOfTheSeeds) {
   const std::map<std::string, double> seed_counts{{"dam_break", 10500},
                                                   {"dam_break_viscous", 10500},
@@ -98,12 +137,10 @@ TEST(FreeBlob, KeepsItsUniformVelocityAndShape) {
     double mean = 0.0;
     for (const Vec2& v : p.velocity) mean += v.y();
     mean /= static_cast<double>(p.size());
-    if (g == 0.0) {
-      for (const Vec2& v : p.velocity) {
-        ASSERT_NEAR(v.y(), -2.0, 1e-9);
-        ASSERT_NEAR(v.x(), 0.0, 1e-9);
-      }
-    }
+    double worst = 0.0;
+    for (const Vec2& v : p.velocity) worst = std::max(worst, (v - Vec2(0.0, exact)).norm());
+    RecordProperty(g == 0.0 ? "worst_velocity_error" : "worst_velocity_error_g", std::to_string(worst));
+    EXPECT_LT(worst, 1e-9) << "g = " << g;
     EXPECT_NEAR(mean, exact, 0.005 * std::abs(exact)) << "g = " << g;
     EXPECT_NEAR(width(), width0, sim.grid().min_cell_size()) << "g = " << g;
   }

@@ -438,19 +438,17 @@ TEST(ThinWall, SlowOffsetByHalfACellAtCfl5NothingLeaksOverTheFullRun) {
   run_stress_scene(find_case("thin_wall"), 180, kOffsetWallAtCfl5, with<NoLeakThroughWall>(1.005));
 }
 
-// Known answers of the thin features, run over the scenes' full durations. They are named Slow
-// because they fail (issue 6 leaves a failing check in the slow label, with its numbers in the
-// README): the body force reaches only faces that received particle weight, so the liquid cells
-// that the level set's radius adds around a thin feature, one cell beyond its particles, have
-// outer faces without gravity; the projection then brakes the feature. A single particle falls
-// at 0.88 g, the one-cell sheet at 0.72 g in its first frame. Adding gravity on every face fixes
-// both but makes the resting pool slosh at 0.02 m/s through the density correction (README,
-// "Stress scenes").
-TEST(SingleParticle, SlowFallsFreely) {
+// Known answers of the thin features, run over the scenes' full durations. They failed while
+// the body force reached only faces that received particle weight (the level set's radius makes
+// cells one cell beyond the particles liquid, and the projection braked the feature through
+// their faces: a single particle fell at 0.88 g); gravity now acts on every face beside a liquid
+// cell (solvers/body_force.h). The free falls take a fraction of a second and run in the default
+// suite; the splash, 12 s, is Slow.
+TEST(SingleParticle, FallsFreely) {
   run_stress_scene(find_case("single_particle"), 60, {}, with<FallsFreely>());
 }
 
-TEST(ThinSheet, SlowFallsAsOneSheet) {
+TEST(ThinSheet, FallsAsOneSheet) {
   run_stress_scene(find_case("thin_sheet"), 90, {}, with<FallsAsOneSheet>());
 }
 

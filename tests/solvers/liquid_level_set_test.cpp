@@ -328,7 +328,8 @@ TEST(LiquidLevelSetHashed, NearestIsTheSameFieldAsTheMacPathWithinTwoAndAHalfCel
 // A flat pool seeded with the default (jittered) pattern must reconstruct flat: the surface
 // height (the zero crossing between cell centres, as the ghost fluid places it) varies between
 // columns by less than 2% of a cell (std; 1.0% measured at 200 x 200, against 8.7% when the
-// jitter also ran across the boundary) and by at most 5% anywhere.
+// jitter also ran across the boundary) and by at most 5% anywhere, and its mean is the lattice
+// pool's (0.87 h above the particles' top, the kernel mean's offset).
 TEST(LiquidLevelSet, JitteredFlatPoolReconstructsAFlatSurface) {
   const MacGrid grid(Box2{Vec2(0.0, 0.0), Vec2(2.0, 2.0)}, 200, 200);
   const double h = grid.min_cell_size();
@@ -357,8 +358,30 @@ TEST(LiquidLevelSet, JitteredFlatPoolReconstructsAFlatSurface) {
     var += (y - mean) * (y - mean) / height.size();
     worst = std::max(worst, std::abs(y - mean));
   }
-  std::printf("surface height: mean %.4f m, std %.4f h, largest deviation %.4f h\n", mean,
-              std::sqrt(var) / h, worst / h);
+  // The known answer for the mean: the same pool seeded on the lattice (the strata centres the
+  // jitter is centred on), its phi by brute force, on a strip 12 cells wide with the same cells
+  // (the side walls' mirror images make its sheet of particles infinite).
+  const MacGrid strip(Box2{Vec2(0.0, 0.0), Vec2(0.12, 1.0)}, 12, 100);
+  Particles lattice;
+  seed_particles(strip.domain(), strip.spacing(), {{Shape::box(Vec2(0.0, 0.0), Vec2(0.12, 0.5))}},
+                 {}, {.per_cell = 4, .pattern = SeedingPattern::kLattice, .seed = 1}, lattice);
+  const std::vector<double> exact = brute_force_averaged(strip, lattice, kAveraged.radius);
+  double lattice_height = 0.0;
+  for (Index j = 40; j < 60; ++j) {
+    const double below = exact[strip.cell(6, j)], above = exact[strip.cell(6, j + 1)];
+    if (below < 0.0 && above >= 0.0) {
+      lattice_height = strip.cell_center(strip.cell(6, j)).y() + h * below / (below - above);
+      break;
+    }
+  }
+  std::printf("surface height: mean %.4f m (lattice %.4f m), std %.4f h, largest deviation %.4f h\n",
+              mean, lattice_height, std::sqrt(var) / h, worst / h);
+  ASSERT_GT(lattice_height, 0.5);
+  // The jitter is centred on the lattice points, so the mean height is the lattice's to first
+  // order in the jitter. The kernel mean is not linear in the positions: the second order is
+  // about the jitter's variance over the kernel radius, (h^2 / 48) / (2 h) = 0.01 h (measured
+  // 0.0055 h; the columns' scatter of the mean, std / sqrt(180), is under 0.001 h).
+  EXPECT_NEAR(mean, lattice_height, 0.02 * h);
   EXPECT_LT(std::sqrt(var), 0.02 * h);
   EXPECT_LT(worst, 0.05 * h);
 }

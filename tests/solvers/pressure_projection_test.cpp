@@ -437,6 +437,47 @@ TEST(ProjectPressure, LinearPressureUnderATiltedPlanarSurfaceIsReproducedExactly
     else { EXPECT_EQ(u[f], u0[f]) << f; }
 }
 
+TEST(ProjectPressure, APistonPushesTheLiquidAboveItUpAtItsOwnSpeed) {
+  // A solid floor across the box, its top off the grid lines (y = 0.2 + 0.3 h), rising at U
+  // under liquid at rest up to y = 0.6. The exact answer after one projection: everything moves
+  // up at U, with the linear pressure p = (rho U / dt) (0.6 - y) that accelerates it. The moving
+  // solid's share (1 - w) U of the closed faces under the lowest unknowns (w = 0, y = 0.1875) is
+  // all that drives it: the rows balance for that p only if the right-hand side holds it. The
+  // faces the piston's top cuts (w = 0.3) are vertical, where its normal velocity is 0.
+  const MacGrid grid(kUnit, 32, 32);
+  const double h = 1.0 / 32.0, U = 0.7;
+  Collider piston{Shape::box(Vec2(-1.0, -1.0), Vec2(2.0, 0.2 + 0.3 * h))};
+  piston.motion.velocity = Vec2(0.0, U);
+  const SolidGeometry solids = build_solid_geometry(grid, {piston}, WallMaterials{}, 0.0);
+  ASSERT_TRUE(solids.has_moving_solids());
+  CellField phi(grid.num_cells());
+  for (CellId c = 0; c < grid.num_cells(); ++c) phi[c] = grid.cell_center(c).y() - 0.6;
+  FaceField u = FaceField::Zero(grid.num_faces());
+  CellField pressure = CellField::Zero(grid.num_cells());
+  std::vector<std::uint8_t> valid;
+  auto s = solver("mic0", 1e-12);
+  const ProjectionStats stats = project_pressure(grid, solids, phi, kDt, ProjectionParams{.density = kRho},
+                                                 *s, u, pressure, valid);
+  ASSERT_TRUE(stats.solve.converged);
+  int checked = 0;
+  for (CellId c = 0; c < grid.num_cells(); ++c) {
+    const double y = grid.cell_center(c).y();
+    if (phi[c] >= 0.0 || y < 0.2) continue;  // air, or in the piston with every face closed
+    EXPECT_NEAR(pressure[c], kRho * U / kDt * (0.6 - y), 1e-7 * kRho * U / kDt) << "y = " << y;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 32 * 13) << "the cut row (centres inside the piston) and the 12 above";
+  int moving = 0;
+  for (FaceId f = 0; f < grid.num_faces(); ++f) {
+    if (!valid[f]) continue;
+    const bool vertical_flow = grid.face_axis(f) == Axis::kY;
+    moving += vertical_flow;
+    EXPECT_NEAR(u[f], vertical_flow ? U : 0.0, 1e-9) << "face at " << grid.face_center(f).transpose();
+  }
+  EXPECT_EQ(moving, 32 * 13) << "the y-faces above the closed row, up to the surface's";
+  EXPECT_LT(stats.divergence_max, 1e-8);
+}
+
 TEST(ProjectPressure, HydrostaticPoolFromParticlesIsAtRestWithHydrostaticPressure) {
   // Fluid below y = 0.5 seeded on the regular lattice, zero velocity, one gravity step dt g on
   // every face next to a liquid cell, for both level-set reconstructions. After projection:

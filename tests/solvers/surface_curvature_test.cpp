@@ -135,7 +135,10 @@ TEST(FreeSurfaceCurvature, IsClampedToOneOverTheCellSize) {
   const CellField phi = phi_of(grid, Shape::circle(Vec2(0.5, 0.5), 0.8 / 32.0));
   FaceField kappa;
   free_surface_curvature(grid, phi, kappa);
-  for (FaceId f : fluid_air_faces(grid, phi)) EXPECT_LE(std::abs(kappa[f]), 32.0 * (1.0 + 1e-12));
+  const std::vector<FaceId> faces = fluid_air_faces(grid, phi);
+  ASSERT_FALSE(faces.empty());
+  // Clamped, not the degenerate fit's 0: the drop's curvature is 40 / m, above 1/h = 32 / m.
+  for (FaceId f : faces) EXPECT_DOUBLE_EQ(kappa[f], 32.0);
 }
 
 // ---------------------------------------------------------------------------------------------
