@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -58,6 +59,25 @@ TEST(SpaldingLaw, IsTheViscousSublayerNearTheWallAndTheLogLawFarFromIt) {
     EXPECT_NEAR(up, std::log(y_plus_back) / kWallLawKappa + kWallLawB,
                 (y_plus < 1e4 ? 3e-3 : 2e-4) * up)
         << y_plus;
+  }
+}
+
+// u_tau = U / u+ with u+ y+(u+) = re_y = U y / nu (y+ = y u_tau / nu, u+ = U / u_tau), u+ found
+// here by bisection on the test's own Spalding formula, from the viscous sublayer to the log
+// layer.
+TEST(SpaldingLaw, FrictionVelocityIsTheSpeedOverTheBisectedUPlus) {
+  for (const auto& [speed, y, nu] : {std::array{1.0, 1.0 / 16.0, 1e-3}, std::array{0.01, 1e-3, 1e-6},
+                                     std::array{2.5, 2e-3, 1e-6}, std::array{1e-3, 1e-4, 1e-6},
+                                     std::array{30.0, 0.5, 1e-6}}) {
+    const double re_y = speed * y / nu;
+    double lo = 0.0, hi = 200.0;  // u+ * y+(u+) grows with u+
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (mid * spalding_y_plus(mid) < re_y ? lo : hi) = mid;
+    }
+    const double u_plus = 0.5 * (lo + hi);
+    EXPECT_NEAR(wall_friction_velocity(speed, y, nu), speed / u_plus, 1e-9 * speed / u_plus)
+        << "U " << speed << ", y " << y << ", nu " << nu << ": re_y " << re_y << ", u+ " << u_plus;
   }
 }
 

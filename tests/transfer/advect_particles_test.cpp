@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -256,6 +257,29 @@ TEST(CflTimeStep, WithoutGravityIsReachOverSpeedAndIsCappedAtMaxDt) {
   EXPECT_EQ(cfl_time_step(0.0, 0.0, 1.0, 0.01, 0.02), 0.02);  // at rest: max_dt
   EXPECT_EQ(cfl_time_step(1e-9, 9.81, 1.0, 0.01, 1e-3), 1e-3);
   EXPECT_EQ(cfl_time_step(1e-9, 0.0, 1.0, 0.01, 1e-3), 1e-3);
+}
+
+TEST(StableTimeStep, IsTheCflStepOrTheCapillaryLimitWhicheverIsShorter) {
+  // Water at h = 1 mm: the capillary limit sqrt(rho h^3 / (2 pi sigma)) = 1.4786 ms. At 0.5 m/s
+  // under g the CFL step solves (0.5 + 9.81 dt) dt = 1e-3: 1.962 ms, so the capillary limit
+  // binds; at 2 m/s it is 0.4988 ms and binds itself.
+  StepParams p;
+  p.gravity = Vec2(0.0, -9.81);
+  p.density = 1000.0;
+  p.surface_tension = 0.0728;
+  const double h = 1e-3;
+  const double capillary = std::sqrt(1000.0 * h * h * h / (2.0 * std::numbers::pi * 0.0728));
+  auto reach = [&](double v) {  // the positive root of 9.81 dt^2 + v dt - h = 0
+    return (-v + std::sqrt(v * v + 4.0 * 9.81 * h)) / (2.0 * 9.81);
+  };
+  ASSERT_GT(reach(0.5), capillary);
+  ASSERT_LT(reach(2.0), capillary);
+  EXPECT_NEAR(stable_time_step(0.5, 1.0, h, 1.0, p), capillary, 1e-15);
+  EXPECT_NEAR(stable_time_step(2.0, 1.0, h, 1.0, p), reach(2.0), 1e-12 * reach(2.0));
+  EXPECT_EQ(stable_time_step(0.5, 1.0, h, 1e-4, p), 1e-4) << "max_dt below both";
+  p.surface_tension = 0.0;
+  EXPECT_NEAR(stable_time_step(0.5, 1.0, h, 1.0, p), reach(0.5), 1e-12 * reach(0.5))
+      << "no surface tension, no capillary limit";
 }
 
 TEST(NextSubstep, FillsTheFrameExactlyWithoutASliver) {

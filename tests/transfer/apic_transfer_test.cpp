@@ -46,6 +46,37 @@ Particles random_particles(std::size_t n, double lo, double hi, bool affine, std
   return p;
 }
 
+// The measure itself, against closed forms: particles in rigid rotation about the centre have
+// L = m omega sum |r|^2; with the rotation's affine matrix C = omega [[0, -1], [1, 0]] each adds
+// m omega (D_1,xx + D_0,yy), where for bilinear weights D_a = h^2 diag(t_x (1 - t_x),
+// t_y (1 - t_y)) with (t_x, t_y) the particle's fractional place on component a's face lattice
+// (x-faces at (i h, (j + 1/2) h), y-faces at ((i + 1/2) h, j h)); only D_0,yy and D_1,xx enter.
+TEST(AngularMomentum, IsTheClosedFormOfARigidRotationWithAndWithoutItsAffineTerm) {
+  const int n = 16;
+  const double h = 1.0 / n, omega = 3.0, mass = 0.01;
+  const MacGrid grid(kUnit, n, n);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(0.2, 0.8);  // more than a cell from the walls
+  Particles p;
+  double sum_r2 = 0.0, affine = 0.0;
+  auto frac = [](double s) { return s - std::floor(s); };
+  for (int i = 0; i < 50; ++i) {
+    const Vec2 x(pos(rng), pos(rng));
+    const Vec2 r = x - kCentre;
+    p.push_back(x, omega * Vec2(-r.y(), r.x()));
+    sum_r2 += r.squaredNorm();
+    const double ty = frac(x.y() / h - 0.5), tx = frac(x.x() / h - 0.5);
+    affine += h * h * (ty * (1.0 - ty) + tx * (1.0 - tx));
+  }
+  EXPECT_NEAR(particle_angular_momentum(grid, p, mass, kCentre), mass * omega * sum_r2,
+              1e-13 * mass * omega * sum_r2);
+  p.set_affine_enabled(true);
+  for (Mat2& m : p.affine) m << 0.0, -omega, omega, 0.0;
+  const double want = mass * omega * (sum_r2 + affine);
+  EXPECT_NEAR(particle_angular_momentum(grid, p, mass, kCentre), want, 1e-13 * want);
+  EXPECT_GT(affine, 1e-3 * sum_r2) << "a dropped affine term would fail far beyond round-off";
+}
+
 Vec2 particle_momentum(const Particles& p, double mass) {
   Vec2 sum = Vec2::Zero();
   for (const Vec2& v : p.velocity) sum += mass * v;

@@ -100,6 +100,33 @@ TEST(InterpolateVelocity, ReproducesALinearVectorFieldAtRandomInteriorPoints) {
   }
 }
 
+TEST(InterpolateVelocity, IsBilinearOnEachComponentsLattice) {
+  // An x y term is exact only for bilinear (tensor-product tent) weights on the lattice of the
+  // component's own faces: a partition of unity that reproduces affine fields but mixes other
+  // faces, or weights taken on the wrong lattice, misses it. Four faces per component inside.
+  const MacGrid grid(Box2{Vec2(-0.5, 0.25), Vec2(1.5, 1.25)}, 40, 24);
+  auto bilinear = [](const Vec2& x) {
+    return Vec2(0.3 + 2.0 * x.x() - 1.5 * x.y() + 4.0 * x.x() * x.y(),
+                -0.2 + 0.5 * x.x() + 3.0 * x.y() - 2.5 * x.x() * x.y());
+  };
+  const FaceField u = sample_on_faces(grid, bilinear);
+  const Box2 b = grid.domain();
+  const Vec2 inset = 0.5 * grid.spacing() + Vec2::Constant(1e-9);
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> ux(b.min.x() + inset.x(), b.max.x() - inset.x());
+  std::uniform_real_distribution<double> uy(b.min.y() + inset.y(), b.max.y() - inset.y());
+  for (int k = 0; k < 2000; ++k) {
+    const Vec2 x(ux(rng), uy(rng));
+    const Vec2 got = interpolate_velocity(grid, u, x), want = bilinear(x);
+    EXPECT_NEAR(got.x(), want.x(), 1e-12) << x.transpose();
+    EXPECT_NEAR(got.y(), want.y(), 1e-12) << x.transpose();
+    for (int a = 0; a < 2; ++a) {
+      const Stencil s = grid.face_stencil(static_cast<Axis>(a), x);
+      EXPECT_EQ(s.count, 4) << x.transpose();
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // P2G then G2P
 
