@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "core/parallel.h"
@@ -77,14 +78,22 @@ Transfer p2g(const MacGrid& grid, const Particles& p) {
 // ---------------------------------------------------------------------------------------------
 // Interpolation
 
-TEST(InterpolateVelocity, ReproducesALinearVectorFieldAtRandomInteriorPoints) {
+TEST(InterpolateVelocity, ReproducesAffineAndBilinearFieldsAtRandomInteriorPoints) {
   // Both a square unit grid and a rectangular, offset one with non-square cells. Inside the
   // sample hull of both components (half a cell from the walls) bilinear interpolation of a
-  // face field sampled from an affine field is exact: tolerance 1e-12 (round-off only).
+  // face field sampled from an affine field is exact: tolerance 1e-12 (round-off only). So is
+  // an x y term, but only for bilinear (tensor-product tent) weights on the lattice of the
+  // component's own faces: a partition of unity that reproduces affine fields but mixes other
+  // faces, or weights taken on the wrong lattice, misses it. Four faces per component inside.
+  auto bilinear = [](const Vec2& x) {
+    return Vec2(0.3 + 2.0 * x.x() - 1.5 * x.y() + 4.0 * x.x() * x.y(),
+                -0.2 + 0.5 * x.x() + 3.0 * x.y() - 2.5 * x.x() * x.y());
+  };
   const MacGrid grids[] = {MacGrid(kUnit, 32, 32),
                            MacGrid(Box2{Vec2(-0.5, 0.25), Vec2(1.5, 1.25)}, 40, 24)};
   for (const MacGrid& grid : grids) {
     const FaceField u = sample_on_faces(grid, linear_velocity);
+    const FaceField ub = sample_on_faces(grid, bilinear);
     const Box2 b = grid.domain();
     const Vec2 inset = 0.5 * grid.spacing() + Vec2::Constant(1e-9);
     std::mt19937 rng(11);
@@ -92,37 +101,13 @@ TEST(InterpolateVelocity, ReproducesALinearVectorFieldAtRandomInteriorPoints) {
     std::uniform_real_distribution<double> uy(b.min.y() + inset.y(), b.max.y() - inset.y());
     for (int k = 0; k < 2000; ++k) {
       const Vec2 x(ux(rng), uy(rng));
-      const Vec2 got = interpolate_velocity(grid, u, x);
-      const Vec2 want = linear_velocity(x);
-      EXPECT_NEAR(got.x(), want.x(), 1e-12) << x.transpose();
-      EXPECT_NEAR(got.y(), want.y(), 1e-12) << x.transpose();
-    }
-  }
-}
-
-TEST(InterpolateVelocity, IsBilinearOnEachComponentsLattice) {
-  // An x y term is exact only for bilinear (tensor-product tent) weights on the lattice of the
-  // component's own faces: a partition of unity that reproduces affine fields but mixes other
-  // faces, or weights taken on the wrong lattice, misses it. Four faces per component inside.
-  const MacGrid grid(Box2{Vec2(-0.5, 0.25), Vec2(1.5, 1.25)}, 40, 24);
-  auto bilinear = [](const Vec2& x) {
-    return Vec2(0.3 + 2.0 * x.x() - 1.5 * x.y() + 4.0 * x.x() * x.y(),
-                -0.2 + 0.5 * x.x() + 3.0 * x.y() - 2.5 * x.x() * x.y());
-  };
-  const FaceField u = sample_on_faces(grid, bilinear);
-  const Box2 b = grid.domain();
-  const Vec2 inset = 0.5 * grid.spacing() + Vec2::Constant(1e-9);
-  std::mt19937 rng(12);
-  std::uniform_real_distribution<double> ux(b.min.x() + inset.x(), b.max.x() - inset.x());
-  std::uniform_real_distribution<double> uy(b.min.y() + inset.y(), b.max.y() - inset.y());
-  for (int k = 0; k < 2000; ++k) {
-    const Vec2 x(ux(rng), uy(rng));
-    const Vec2 got = interpolate_velocity(grid, u, x), want = bilinear(x);
-    EXPECT_NEAR(got.x(), want.x(), 1e-12) << x.transpose();
-    EXPECT_NEAR(got.y(), want.y(), 1e-12) << x.transpose();
-    for (int a = 0; a < 2; ++a) {
-      const Stencil s = grid.face_stencil(static_cast<Axis>(a), x);
-      EXPECT_EQ(s.count, 4) << x.transpose();
+      for (const auto& [field, want] : {std::pair{&u, linear_velocity(x)}, std::pair{&ub, bilinear(x)}}) {
+        const Vec2 got = interpolate_velocity(grid, *field, x);
+        EXPECT_NEAR(got.x(), want.x(), 1e-12) << x.transpose();
+        EXPECT_NEAR(got.y(), want.y(), 1e-12) << x.transpose();
+      }
+      for (int a = 0; a < 2; ++a)
+        EXPECT_EQ(grid.face_stencil(static_cast<Axis>(a), x).count, 4) << x.transpose();
     }
   }
 }
