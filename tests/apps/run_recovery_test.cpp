@@ -195,6 +195,44 @@ INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, ::testing::Values(SIGINT, SIGTERM),
                            return std::string(info.param == SIGINT ? "Sigint" : "Sigterm");
                          });
 
+// GNU timeout signals its child and then its process group: one process, the same request,
+// twice within microseconds. That is one request (exit 130 with the checkpoint); a signal from
+// another process after the first stops tide at once, by the signal's default action.
+TEST_F(RunRecovery, OneProcessSignallingTwiceIsOneRequestAnotherProcessStopsAtOnce) {
+  auto started = [&](const std::string& name) {
+    const pid_t pid = start(run_args(name, 5000));
+    const fs::path dir = root_ / name;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline &&
+           !(fs::exists(dir / "stats.csv") && stats_rows(dir) >= 4))
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return pid;
+  };
+  const pid_t twice = started("twice");
+  ASSERT_GT(twice, 0);
+  ASSERT_EQ(::kill(twice, SIGTERM), 0);
+  ASSERT_EQ(::kill(twice, SIGTERM), 0);
+  EXPECT_EQ(wait_for(twice), 130) << read_all(root_ / "stderr.txt");
+  EXPECT_TRUE(contains(read_all(root_ / "stderr.txt"), "interrupted after frame"));
+  EXPECT_EQ(files_in(root_ / "twice" / "checkpoints").size(), 1u);
+
+  const pid_t other = started("other");
+  ASSERT_GT(other, 0);
+  ASSERT_EQ(::kill(other, SIGINT), 0);
+  const pid_t helper = ::fork();
+  if (helper == 0) {
+    ::kill(other, SIGTERM);
+    ::_exit(0);
+  }
+  ASSERT_GT(helper, 0);
+  ::waitpid(helper, nullptr, 0);
+  EXPECT_EQ(wait_for(other), 128 + SIGTERM) << "stopped by the second signal itself";
+  // Stopped mid-frame, yet what is on disk is whole: every stats.csv row has the header's columns.
+  const std::vector<std::string> rows = lines_of(read_all(root_ / "other" / "stats.csv"));
+  ASSERT_GE(rows.size(), 5u);
+  for (const std::string& row : rows) EXPECT_EQ(split(row, ',').size(), split(rows[0], ',').size());
+}
+
 // A signal during the last frame: that frame is finished and written as always, and the run,
 // complete, ends as a complete run (exit 0, no checkpoint; its video, if asked for, is made).
 TEST_F(RunRecovery, ASignalDuringTheLastFrameEndsTheRunAsComplete) {
