@@ -116,9 +116,12 @@ void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostr
     out << line;
     for (const BenchRun& r : runs) {
       const double v = value(r), v0 = value(base);
-      if (v > 0.0 && v0 > 0.0)
+      // A stage that took no time, or under a microsecond (no sources, no viscosity: what is
+      // measured is the timer itself), has no speed-up to show.
+      constexpr double kTimerFloorMs = 1e-3;
+      if (v >= kTimerFloorMs && v0 >= kTimerFloorMs)
         std::snprintf(line, sizeof(line), " %12.4f %6.2fx", v, v0 / v);
-      else  // a stage that took no time (no sources, no viscosity) has no speed-up
+      else
         std::snprintf(line, sizeof(line), " %12.4f %7s", v, "-");
       out << line;
     }

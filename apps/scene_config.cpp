@@ -837,7 +837,9 @@ std::vector<KeySpec> build_key_specs() {
                },
                [](const SceneConfig& c) { return std::to_string(c.time.frames); }});
   s.push_back({"time.cfl", "number > 0", "cells",
-               "Largest distance a particle travels per substep.",
+               "Largest distance per substep of the fluid cells' centre velocity (the mean of "
+               "each cell's two faces per axis, the seed's and Jet's rule), after the step's "
+               "gravity; a particle beside a faster face can go somewhat further.",
                [](const Field& f, SceneConfig& c, ReadState&) {
                  c.time.cfl = read_checked(f, positive, "a number > 0 (cells per substep)");
                },

@@ -118,13 +118,26 @@ std::vector<LineChart> stats_charts(const std::map<std::string, std::vector<doub
     for (double v : it->second) stage_total[stage] += v;
     all_stages += stage_total[stage];
   }
+  // Each stage with at least 1% of the run's stage time is a line; the others that did some
+  // work are summed into one line, so that nothing measured is left off the panel. Stages that
+  // did none (viscosity 0, no colliders) are left out.
+  std::vector<double> others(n, 0.0);
+  int other_count = 0;
   for (std::string_view stage : kStageNames) {
-    // Stages that did (almost) no work, such as viscosity 0 or no colliders, are left out.
-    if (!(stage_total[stage] > 0.01 * all_stages)) continue;
-    stages.series.push_back({std::string(stage), time,
-                             after_first(columns.at("ms_" + std::string(stage))),
-                             series_colour(static_cast<int>(stages.series.size()))});
+    if (!(stage_total[stage] > 0.0)) continue;
+    const std::vector<double>& ms = columns.at("ms_" + std::string(stage));
+    if (stage_total[stage] >= 0.01 * all_stages) {
+      stages.series.push_back({std::string(stage), time, after_first(ms),
+                               series_colour(static_cast<int>(stages.series.size()))});
+    } else {
+      for (std::size_t i = 0; i < n && i < ms.size(); ++i) others[i] += ms[i];
+      ++other_count;
+    }
   }
+  if (other_count > 0)
+    stages.series.push_back({std::to_string(other_count) + " other stages (< 1% each)", time,
+                             after_first(others),
+                             series_colour(static_cast<int>(stages.series.size()))});
   charts.push_back(stages);
   // Every panel over the run's whole time, frame 0 included where a panel has no point there.
   if (n > 0)

@@ -505,6 +505,13 @@ void run_study(const StudyOptions& options, std::ostream& log) {
       if (name == c || (c == "volume" && name.rfind("volume_", 0) == 0)) return true;
     return false;
   };
+  // The cases read their scenes and reference data from the repository: without them every
+  // run would fail at its first file, after the output directory was made.
+  for (const char* needed : {"configs/validation", "tests/data"})
+    if (!std::filesystem::is_directory(std::filesystem::path(options.source_dir) / needed))
+      throw InputError("--source " + options.source_dir + ": no " + needed +
+                       "/ there (run tide study from the repository root, or pass --source "
+                       "with the repository's path)");
   std::vector<StudyCase> cases = make_cases(options);  // before the output: a bad source writes nothing
   const std::filesystem::path out = options.out_dir;
   std::filesystem::create_directories(out / "series");

@@ -1,6 +1,6 @@
 # A tank filled by a falling jet: a source near the top (0.06 m wide, 2 m/s downwards,
-# 0.12 m^2/s) pours into an empty 1 m x 1 m tank for 4 s, filling it to about 0.48 m; the
-# particle budget (20,000) stops the jet at about 0.5 m and says so once.
+# 0.12 m^2/s) pours into an empty 1 m x 1 m tank, filling it to about 0.48 m, until the
+# particle budget (20,000) stops the jet, at about 4.2 s, and says so once; the run is 5 s.
 domain:
   size: [1.0, 1.0]
   resolution: [100, 100]

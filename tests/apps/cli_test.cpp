@@ -1051,8 +1051,16 @@ TEST_F(CliTest, StudyDrawsAFrontPerSeedingAndAWrongSourceLeavesAnEarlierStudy) {
                            (work_ / "empty_source").string(), "--out", "pool_study"},
                           {}, timeout_s);
   EXPECT_EQ(bad.status, 2) << bad.err;
+  EXPECT_NE(bad.err.find("no configs/validation/ there (run tide study from the repository root"),
+            std::string::npos)
+      << bad.err;
   EXPECT_EQ(read_all(dir / "study.csv"), "earlier\n");
   EXPECT_TRUE(fs::exists(dir / "pareto_resting_pool.png"));
+  EXPECT_FALSE(fs::exists(dir / "series")) << "nothing made in DIR";
+  const Result elsewhere = tide({"study", "--quick", "--source", (work_ / "empty_source").string(),
+                                 "--out", "new_study"}, {}, timeout_s);
+  EXPECT_EQ(elsewhere.status, 2) << elsewhere.err;
+  EXPECT_FALSE(fs::exists(work_ / "new_study")) << "no empty study directory left behind";
 
   const Result r = tide({"study", "--quick", "--cases", "resting_pool", "--source",
                          TIDE_SOURCE_DIR, "--out", "pool_study", "--python", ""},

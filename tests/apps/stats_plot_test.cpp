@@ -75,6 +75,24 @@ TEST(StatsCharts, EveryPanelSharesTheRunsTimeAxis) {
   }
 }
 
+// A line per stage with at least 1% of the stage time, the rest that did any work summed into
+// one line (named with their number), a stage that did none left out.
+TEST(StatsCharts, SmallStagesAreSummedIntoOneLineNotDropped) {
+  Columns columns = three_frames({0.5, 0.51, 0.49});
+  columns["ms_pressure"] = {0.0, 300.0, 400.0};      // 698 of 705 ms
+  columns["ms_advection"] = {0.0, 2.0, 3.0};         // 0.7%
+  columns["ms_forces"] = {0.0, 1.0, 1.0};            // 0.3%
+  columns["ms_viscosity"] = {0.0, 0.0, 0.0};         // no work
+  const std::vector<LineChart> charts = stats_charts(columns, "s.csv");
+  const LineChart& stages = charts.back();
+  ASSERT_EQ(stages.series.size(), 2u);
+  EXPECT_EQ(stages.series[0].name, "pressure");
+  EXPECT_EQ(stages.series[1].name, "2 other stages (< 1% each)");
+  EXPECT_TRUE(std::isnan(stages.series[1].y[0]));
+  EXPECT_EQ(stages.series[1].y[1], 3.0);
+  EXPECT_EQ(stages.series[1].y[2], 4.0);
+}
+
 TEST(StatsCharts, AMissingColumnIsNamed) {
   Columns columns = three_frames({0.5, 0.5, 0.5});
   columns.erase("fluid_volume");
