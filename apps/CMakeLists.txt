@@ -9,6 +9,7 @@ add_library(tide_app
   output_dir.cpp
   simulation.cpp
   run_scene.cpp
+  thread_choice.cpp
   bench.cpp
   bench_solvers.cpp
   system_capture.cpp

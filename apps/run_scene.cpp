@@ -9,6 +9,8 @@
 #include <optional>
 #include <ostream>
 
+#include <tbb/task_arena.h>
+
 #include "apps/checkpoint.h"
 #include "apps/frame_render.h"
 #include "apps/interrupt.h"
@@ -179,9 +181,16 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
   const int first = summary.frames + 1;
   const int frames = config.time.frames;
   const int plain_every = std::max(1, frames / 10);
+  ThreadChoice thread_choice(config.threads, tbb::this_task_arena::max_concurrency(),
+                             options.thread_probe_every);
   Stopwatch wall;
   for (int f = first; f <= frames && !interrupted(); ++f) {
-    const FrameReport report = sim.advance_frame();
+    FrameReport report;
+    {
+      const ThreadLimit frame_threads(thread_choice.next_frame());
+      report = sim.advance_frame();
+    }
+    thread_choice.record(report.wall_ms, report.substeps);
     for (const std::string& w : report.warnings) log << "tide: warning: " << w << "\n";
     stats.add_row(stats_row(report, sim.measure(), sim.state().particles.size()));
     write_file_atomically(dir / "stats.csv", stats.csv());
@@ -206,6 +215,8 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
       log << line << "\n";
   }
   summary.wall_s = wall.elapsed_ms() / 1000.0;
+  summary.frames_on_one_thread = thread_choice.frames_on_one_thread();
+  summary.thread_switches = thread_choice.switches();
   summary.interrupted = interrupted();
   if (summary.interrupted != 0 && summary.frames == frames) {
     // The signal came during the last frame, which was finished and written: the run is
@@ -235,6 +246,11 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
                   summary.frames, summary.substeps, summary.particles, summary.wall_s,
                   dir.string().c_str());
     log << line;
+    if (summary.thread_switches > 0)
+      log << "threads: " << summary.frames_on_one_thread << " of the " << summary.frames - first + 1
+          << " frames ran on one thread, "
+          << "measured faster then than all cores (a busy machine; threads: 0 chooses, "
+          << "--threads N fixes it)\n";
   }
   return summary;
 }

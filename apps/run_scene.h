@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "apps/output_dir.h"
+#include "apps/thread_choice.h"
 #include "apps/scene_config.h"
 #include "solvers/flip_step.h"
 
@@ -24,6 +25,8 @@ struct RunOptions {
   bool handle_interrupts = false;
   // .mp4 or .gif made from DIR/frames/ after the run (needs output.render: png and ffmpeg).
   std::optional<std::filesystem::path> video;
+  // With `threads: 0`, one frame in this many tries the other thread count (apps/thread_choice.h).
+  int thread_probe_every = ThreadChoice::kDefaultProbeEvery;
 };
 
 struct RunSummary {
@@ -35,6 +38,10 @@ struct RunSummary {
   std::size_t particles = 0;  // after the last frame written (sources and drains change it)
   double wall_s = 0.0;
   std::array<double, static_cast<int>(Stage::kCount)> stage_ms{};
+  // With `threads: 0`: the frames run on one thread because it was measured faster (and the
+  // probes), and how often the run changed its thread count.
+  int frames_on_one_thread = 0;
+  int thread_switches = 0;
 };
 
 // The stats.csv columns, in order (contract.md lists the first eleven; more may be added at the

@@ -1010,7 +1010,9 @@ std::vector<KeySpec> build_key_specs() {
                  return std::string(c.sort_particles ? "true" : "false");
                }});
   // threads
-  s.push_back({"threads", "integer >= 0", "threads", "Worker threads; 0 = all cores.",
+  s.push_back({"threads", "integer >= 0", "threads", "Worker threads; 0 = all cores, except that tide run runs one frame in 60 on the other of "
+               "all cores and one, and goes on with one while that is measured faster (a busy "
+               "machine; apps/thread_choice.h). Results do not depend on it.",
                [](const Field& f, SceneConfig& c, ReadState&) {
                  c.threads = read_int(f, 0, "an integer >= 0");
                },

@@ -55,6 +55,7 @@ tide_test_executable(tide_apps_tests
   apps/output_files_test.cpp
   apps/output_dir_test.cpp
   apps/memory_estimate_test.cpp
+  apps/thread_choice_test.cpp
   apps/checkpoint_test.cpp
   apps/run_recovery_test.cpp
   apps/cli_test.cpp

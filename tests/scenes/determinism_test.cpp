@@ -1,6 +1,7 @@
 // Results do not depend on the thread count: every particle position and velocity (and APIC's
-// affine matrix) after 60 frames is bitwise the same at 1, 2 and 3 threads (no reduction whose
-// order depends on scheduling, no atomics in the transfers).
+// affine matrix) after 60 frames is bitwise the same at 1, 2 and 3 threads, and with the count
+// changing from frame to frame (no reduction whose order depends on scheduling, no atomics in
+// the transfers).
 
 #include <gtest/gtest.h>
 
@@ -14,33 +15,45 @@
 namespace tide {
 namespace {
 
-// "SCENE" or "SCENE+apic" (the scene with method.transfer=apic).
-Particles run_with_threads(const std::string& name, int threads, int frames) {
-  ThreadLimit limit(threads);
+// "SCENE" or "SCENE+apic" (the scene with method.transfer=apic). Frame f runs on
+// threads_of(f) threads.
+template <class ThreadsOf>
+Particles run_with_threads(const std::string& name, ThreadsOf threads_of, int frames) {
   const std::size_t plus = name.find('+');
   const std::string scene = name.substr(0, plus);
   std::vector<std::string> overrides;
   if (plus != std::string::npos) overrides.push_back("method.transfer=" + name.substr(plus + 1));
   Simulation sim(testing::bundled_scene(scene, overrides));
-  for (int f = 0; f < frames; ++f) sim.advance_frame();
+  for (int f = 0; f < frames; ++f) {
+    ThreadLimit limit(threads_of(f));
+    sim.advance_frame();
+  }
   return sim.state().particles;
+}
+
+std::size_t differing(const Particles& one, const Particles& other) {
+  EXPECT_EQ(other.size(), one.size());
+  EXPECT_EQ(other.affine.size(), one.affine.size());
+  if (other.size() != one.size() || other.affine.size() != one.affine.size()) return one.size();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < one.size(); ++i)
+    if (one.position[i] != other.position[i] || one.velocity[i] != other.velocity[i] ||
+        (one.has_affine() && one.affine[i] != other.affine[i]))
+      ++n;
+  return n;
 }
 
 class Determinism : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Determinism, SixtyFramesAreBitwiseIdenticalAtOneTwoAndThreeThreads) {
-  const Particles one = run_with_threads(GetParam(), 1, 60);
-  for (int threads : {2, 3}) {
-    const Particles other = run_with_threads(GetParam(), threads, 60);
-    ASSERT_EQ(other.size(), one.size());
-    ASSERT_EQ(other.affine.size(), one.affine.size());
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < one.size(); ++i)
-      if (one.position[i] != other.position[i] || one.velocity[i] != other.velocity[i] ||
-          (one.has_affine() && one.affine[i] != other.affine[i]))
-        ++differing;
-    EXPECT_EQ(differing, 0u) << threads << " threads";
-  }
+  const Particles one = run_with_threads(GetParam(), [](int) { return 1; }, 60);
+  for (int threads : {2, 3})
+    EXPECT_EQ(differing(one, run_with_threads(GetParam(), [&](int) { return threads; }, 60)), 0u)
+        << threads << " threads";
+  // What tide run's `threads: 0` does on a busy machine (apps/thread_choice.h): the thread
+  // count changes between frames, here every frame, without changing a bit.
+  EXPECT_EQ(differing(one, run_with_threads(GetParam(), [](int f) { return 1 + f % 2; }, 60)), 0u)
+      << "alternating 1 and 2 threads";
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, Determinism,
