@@ -48,11 +48,18 @@ extern "C" void on_interrupt(int signal, siginfo_t* info, void*) {
     say(kLine, sizeof(kLine) - 1);
     return;
   }
-  // A repeat. GNU timeout, for one, signals the child and then its whole process group: the
-  // same process twice within microseconds, one request. Anything else asks to stop at once.
+  // A repeat of the same signal within the window is the same request when it comes from the
+  // process that sent the first, or from tide's parent: GNU timeout signals the child and then
+  // its whole process group (the same process twice within microseconds), and forwards a
+  // terminal's Ctrl-C, which tide has already received from the terminal itself. Anything else
+  // (a second Ctrl-C, another signal, another process) asks to stop at once.
   const std::int64_t since = g_first_ns.load();
-  const bool same_request = sender != 0 && (expected & 0xffffffffu) == sender &&
-                            (since == 0 || monotonic_ns() - since < kRepeatWindowNs);
+  const bool same_signal = ((expected >> 32) & 0xff) == static_cast<std::uint64_t>(signal);
+  const std::uint32_t first_sender = static_cast<std::uint32_t>(expected & 0xffffffffu);
+  const bool same_sender =
+      sender != 0 && (sender == first_sender || sender == static_cast<std::uint32_t>(::getppid()));
+  const bool same_request =
+      same_signal && same_sender && (since == 0 || monotonic_ns() - since < kRepeatWindowNs);
   if (same_request) return;
   struct sigaction fallback {};
   fallback.sa_handler = SIG_DFL;

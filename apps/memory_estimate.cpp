@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <vector>
 
 #include "apps/scene_config.h"
@@ -47,7 +48,14 @@ MemoryEstimate estimate_memory(const SceneConfig& config, bool cheap_bound) {
 
 double physical_memory_bytes() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+  double bytes = pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+  // A container's limit (cgroup v2, then v1), where one is set, is what the process may use.
+  for (const char* limit : {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"}) {
+    std::ifstream in(limit);
+    double value = 0.0;
+    if (in >> value && value > 0.0 && (bytes == 0.0 || value < bytes)) bytes = value;
+  }
+  return bytes;
 }
 
 std::string format_bytes(double bytes) {

@@ -31,7 +31,8 @@ inline constexpr double kBytesPerApicParticle = 90.0;
 // domain full of liquid stands in for that measurement (an upper bound, no shape is tested).
 MemoryEstimate estimate_memory(const SceneConfig& config, bool cheap_bound = false);
 
-// Total physical memory of this machine in bytes (sysconf); 0 if unknown.
+// Total physical memory of this machine in bytes (sysconf), or the container's memory limit
+// (cgroup) where that is lower; 0 if unknown.
 double physical_memory_bytes();
 
 // Three significant digits in binary units: "23.5 GiB", "580 MiB", "512 B".

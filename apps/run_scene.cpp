@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <optional>
 #include <ostream>
 
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include "apps/checkpoint.h"
@@ -106,9 +108,10 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
   std::optional<Checkpoint> checkpoint;
   if (resume) {
     // A resume continues a run and never shortens it: the earlier run's files after the new
-    // last frame would stay in DIR beside a stats.csv that ends before them.
+    // last frame would stay in DIR beside a stats.csv that ends before them. (Without any
+    // checkpoint, the error is that: load_resume_checkpoint says so.)
     const int written = last_written_frame(dir);
-    if (written > config.time.frames)
+    if (written > config.time.frames && !list_checkpoints(dir).empty())
       throw InputError("--resume " + dir.string() + ": the run there has written frames up to " +
                        std::to_string(written) + ", past time.frames = " +
                        std::to_string(config.time.frames) +
@@ -181,8 +184,12 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
   const int first = summary.frames + 1;
   const int frames = config.time.frames;
   const int plain_every = std::max(1, frames / 10);
-  ThreadChoice thread_choice(config.threads, tbb::this_task_arena::max_concurrency(),
-                             options.thread_probe_every);
+  // All cores as the frame's team counts them (core/fork_join_team.cpp): what oneTBB's arena
+  // offers, under any limit already set.
+  const int cores = static_cast<int>(std::min(
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
+      static_cast<std::size_t>(tbb::this_task_arena::max_concurrency())));
+  ThreadChoice thread_choice(config.threads, cores, options.thread_probe_every);
   Stopwatch wall;
   for (int f = first; f <= frames && !interrupted(); ++f) {
     FrameReport report;
@@ -248,9 +255,8 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
     log << line;
     if (summary.thread_switches > 0)
       log << "threads: " << summary.frames_on_one_thread << " of the " << summary.frames - first + 1
-          << " frames ran on one thread, "
-          << "measured faster then than all cores (a busy machine; threads: 0 chooses, "
-          << "--threads N fixes it)\n";
+          << " frames ran on one thread (the probes included), which was measured faster than "
+          << "all cores for a while (a busy machine; threads: 0 chooses, --threads N fixes it)\n";
   }
   return summary;
 }

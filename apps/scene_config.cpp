@@ -1010,9 +1010,9 @@ std::vector<KeySpec> build_key_specs() {
                  return std::string(c.sort_particles ? "true" : "false");
                }});
   // threads
-  s.push_back({"threads", "integer >= 0", "threads", "Worker threads; 0 = all cores, except that tide run runs one frame in 60 on the other of "
-               "all cores and one, and goes on with one while that is measured faster (a busy "
-               "machine; apps/thread_choice.h). Results do not depend on it.",
+  s.push_back({"threads", "integer >= 0", "threads", "Worker threads; 0 = all cores, except that tide run now and then runs a few frames on "
+               "one thread and goes on with one while that is measured faster (a busy machine; "
+               "apps/thread_choice.h). Results do not depend on it.",
                [](const Field& f, SceneConfig& c, ReadState&) {
                  c.threads = read_int(f, 0, "an integer >= 0");
                },
@@ -1268,11 +1268,16 @@ void check_fits_in_memory(const SceneConfig& config, const ReadState& state) {
                              count(per_particle) + " bytes each";
   const std::string what = "the scene needs about " + format_bytes(need.bytes) +
                            " of memory at the start (" + counts + "), more than the " +
-                           format_bytes(physical) + " this machine has";
-  const bool grid_alone = need.cells * kBytesPerCell > physical;
-  const std::optional<Field>& at = grid_alone || !state.per_cell ? state.resolution : state.per_cell;
-  const std::string expected = grid_alone ? "a coarser domain.resolution"
-                                          : "fewer particles.per_cell or a coarser domain.resolution";
+                           format_bytes(physical) +
+                           " this machine has (its memory, or its container's limit)";
+  // The grid alone too large, or already one particle a cell: only the resolution can give.
+  const bool resolution_only =
+      need.cells * kBytesPerCell > physical || config.particles.per_cell == 1;
+  const std::optional<Field>& at =
+      resolution_only || !state.per_cell ? state.resolution : state.per_cell;
+  const std::string expected = resolution_only
+                                   ? "a coarser domain.resolution"
+                                   : "fewer particles.per_cell or a coarser domain.resolution";
   if (at) at->fail(what, expected);
   throw InputError(config.source.string() + ": " + what + "; expected " + expected);
 }

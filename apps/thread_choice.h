@@ -8,12 +8,17 @@
 // two threads against 2.42 on one, and a new user's channel_cylinder run saw its pressure solve
 // go from 1.8 to 50 ms a frame.
 //
-// So every `probe_every` frames one frame runs on the other thread count, and if it took less
+// So now and then a probe runs frames on the other thread count: the first pays for the change
+// (oneTBB's workers leaving or joining, cold caches) and is not judged; if the next took less
 // than kSwitchBelow of the mean time per substep of the last kRecentFrames frames on the current
-// count, and the next frame, run on it too, does as well, the run continues on that count. Results do not depend on the thread count (bitwise; the scene
+// count, and the one after does as well, the run continues on that count. The first probe
+// starts at frame kFirstProbe; after a switch the next comes `probe_every` frames later, after
+// a probe that lost twice as long as the last wait (the first wait half a period), up to
+// kMaxBackoff periods. Only all cores and one thread are tried: on a large machine with one
+// busy core, all but one would do better than either, and is not tried. Results do not depend on the thread count (bitwise; the scene
 // test Determinism), so only the wall time changes. A run that fixes `threads` (or --threads)
-// is never changed. On an idle machine the probes cost one frame in `probe_every` at one
-// thread's speed: about 1% at the default 60.
+// is never changed. On an idle machine the probes cost a frame at one thread's speed now and
+// then: under 1% at the default 60.
 
 #include <cstddef>
 #include <deque>
@@ -26,6 +31,7 @@ class ThreadChoice {
   static constexpr double kSwitchBelow = 0.85;  // a probe must be 15% faster: frames are noisy
   static constexpr std::size_t kRecentFrames = 5;
   static constexpr int kFirstProbe = 11;         // frames 1-5 (start-up) are out of the window
+  static constexpr int kMaxBackoff = 4;
 
   // configured: the scene's `threads` (0: choose); cores: what all cores means here.
   ThreadChoice(int configured, int cores, int probe_every = kDefaultProbeEvery);
@@ -45,8 +51,11 @@ class ThreadChoice {
   int cores_, probe_every_;
   int current_;          // the count the run is on (cores_ or 1) when adaptive
   int frame_ = 0;        // frames chosen so far
-  bool probing_ = false; // the frame being run is a probe
-  bool confirming_ = false;  // the last probe came out faster: the next frame probes again
+  // Where the probe is: its unjudged first frame, its first judged frame, the confirming one.
+  enum class Stage { kNone, kWarmUp, kFirst, kSecond };
+  Stage stage_ = Stage::kNone;
+  int interval_;    // frames from the end of the last probe to the start of the next
+  int next_probe_;
   std::deque<double> recent_;  // ms per substep of the last frames on current_
   int frames_on_one_ = 0, switches_ = 0;
 };

@@ -57,7 +57,8 @@ constexpr const char* kRunHelp = R"(usage: tide run SCENE.yaml [options]
 options:
   --out DIR               output directory (default: output.dir of the scene)
   --frames N              frames to simulate after the initial one (time.frames)
-  --threads N             worker threads, 0 = all cores (threads)
+  --threads N             worker threads (threads); 0 = all cores, or one while one is
+                          measured faster (a busy machine: now and then a few frames try it)
   --set KEY=VALUE         override any scene key by its dotted path, VALUE in YAML syntax,
                           e.g. --set domain.resolution=[128,128] --set method.transfer=pic
                           (repeatable; applied in order, before the flags above)

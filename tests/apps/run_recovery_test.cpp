@@ -197,20 +197,32 @@ INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, ::testing::Values(SIGINT, SIGTERM),
 
 // GNU timeout signals its child and then its process group: one process, the same request,
 // twice within microseconds. That is one request (exit 130 with the checkpoint); a signal from
-// another process after the first stops tide at once, by the signal's default action.
+// another process after the first stops tide at once, by the signal's default action, and so
+// does another signal from the same process.
 TEST_F(RunRecovery, OneProcessSignallingTwiceIsOneRequestAnotherProcessStopsAtOnce) {
-  auto started = [&](const std::string& name) {
-    const pid_t pid = start(run_args(name, 5000));
-    const fs::path dir = root_ / name;
+  // Until `done` holds, or 60 s.
+  auto await = [](auto done) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (std::chrono::steady_clock::now() < deadline &&
-           !(fs::exists(dir / "stats.csv") && stats_rows(dir) >= 4))
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    while (std::chrono::steady_clock::now() < deadline && !done())
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  };
+  // Frames long enough (512^2, about 0.1 s each) that the second signal reaches tide while the
+  // frame after the first is still being computed.
+  auto started = [&](const std::string& name) {
+    const pid_t pid = start(run_args(name, 5000, {"--set", "domain.resolution=[512,512]"}));
+    const fs::path dir = root_ / name;
+    await([&] { return fs::exists(dir / "stats.csv") && stats_rows(dir) >= 4; });
     return pid;
+  };
+  // A second signal only once tide has taken the first: two pending signals are handled highest
+  // number first, which would make SIGTERM the first request.
+  auto first_taken = [&] {
+    await([&] { return contains(read_all(root_ / "stderr.txt"), "tide: interrupted: finishing"); });
   };
   const pid_t twice = started("twice");
   ASSERT_GT(twice, 0);
   ASSERT_EQ(::kill(twice, SIGTERM), 0);
+  first_taken();  // two sent before it would merge into one pending signal
   ASSERT_EQ(::kill(twice, SIGTERM), 0);
   EXPECT_EQ(wait_for(twice), 130) << read_all(root_ / "stderr.txt");
   EXPECT_TRUE(contains(read_all(root_ / "stderr.txt"), "interrupted after frame"));
@@ -219,6 +231,7 @@ TEST_F(RunRecovery, OneProcessSignallingTwiceIsOneRequestAnotherProcessStopsAtOn
   const pid_t other = started("other");
   ASSERT_GT(other, 0);
   ASSERT_EQ(::kill(other, SIGINT), 0);
+  first_taken();
   const pid_t helper = ::fork();
   if (helper == 0) {
     ::kill(other, SIGTERM);
@@ -231,6 +244,13 @@ TEST_F(RunRecovery, OneProcessSignallingTwiceIsOneRequestAnotherProcessStopsAtOn
   const std::vector<std::string> rows = lines_of(read_all(root_ / "other" / "stats.csv"));
   ASSERT_GE(rows.size(), 5u);
   for (const std::string& row : rows) EXPECT_EQ(split(row, ',').size(), split(rows[0], ',').size());
+
+  const pid_t escalated = started("escalated");
+  ASSERT_GT(escalated, 0);
+  ASSERT_EQ(::kill(escalated, SIGINT), 0);
+  first_taken();
+  ASSERT_EQ(::kill(escalated, SIGTERM), 0);
+  EXPECT_EQ(wait_for(escalated), 128 + SIGTERM) << "INT then TERM from one process: escalation";
 }
 
 // A signal during the last frame: that frame is finished and written as always, and the run,

@@ -1,7 +1,7 @@
 // The `threads: 0` choice of tide run (apps/thread_choice.h) on made-up frame times: it probes
-// one thread every `probe_every` frames, moves to it when it is clearly faster twice in a row,
-// back to all cores when those are, and never touches a fixed thread count or a one-core
-// machine.
+// the other thread count now and then (less often after each lost probe), moves to it when it
+// is clearly faster twice in a row, back to all cores when those are, and never touches a fixed
+// thread count or a one-core machine.
 
 #include "apps/thread_choice.h"
 
@@ -26,47 +26,57 @@ std::vector<int> run(ThreadChoice& choice, int frames, Cost cost) {
   return limits;
 }
 
-TEST(ThreadChoice, AnIdleMachineStaysOnAllCoresAndProbesOnceAPeriod) {
+TEST(ThreadChoice, AnIdleMachineStaysOnAllCoresAndProbesLessAndLessOften) {
   ThreadChoice choice(0, 2, 10);
-  // The first frame pays for start-up: the first probe must not compare with it.
-  const std::vector<int> limits =
-      run(choice, 45, [](int threads, int f) { return (threads == 2 ? 1.0 : 1.6) * (f == 1 ? 8 : 1); });
-  std::vector<int> want(46, 0);
+  // The first frame pays for start-up, and so does a probe's first (its warm-up): neither is
+  // compared. Made 8 times dearer here, they would make a switch if they were.
+  const std::vector<int> limits = run(choice, 200, [](int threads, int f) {
+    const bool warm_up = f == 11 || f == 22;
+    return (threads == 2 ? 1.0 : 1.6) * (f == 1 || warm_up ? 8 : 1);
+  });
+  std::vector<int> want(201, 0);
   want[0] = -1;
-  for (int f : {11, 21, 31, 41}) want[f] = 1;
+  // A probe is a warm-up frame and a judged one; it starts at frame 11, then after waits of
+  // 10, 20 and (the cap, 4 periods) 40 frames after each lost probe.
+  for (int f : {11, 12, 22, 23, 43, 44, 84, 85, 125, 126, 166, 167}) want[f] = 1;
   EXPECT_EQ(limits, want);
   EXPECT_EQ(choice.switches(), 0);
-  EXPECT_EQ(choice.frames_on_one_thread(), 4);
+  EXPECT_EQ(choice.frames_on_one_thread(), 12);
 }
 
 TEST(ThreadChoice, ABusyMachineMovesToOneThreadAndBackWhenItIsIdleAgain) {
   ThreadChoice choice(0, 2, 10);
-  // Busy from frame 14 to 34: two threads cost 2.0, one 1.2; idle otherwise (1.0 against 1.6).
+  // Busy from frame 14 to 49: two threads cost 2.0, one 1.2; idle otherwise (1.0 against 1.6).
   auto cost = [](int threads, int f) {
-    const bool busy = f >= 14 && f < 35;
+    const bool busy = f >= 14 && f < 50;
     return threads == 2 ? (busy ? 2.0 : 1.0) : (busy ? 1.2 : 1.6);
   };
-  const std::vector<int> limits = run(choice, 60, cost);
-  EXPECT_EQ(limits[11], 1) << "frame 11 probes one thread while idle: no switch";
-  EXPECT_EQ(limits[12], 0);
-  EXPECT_EQ(limits[21], 1) << "frame 21 probes one thread while busy: faster";
-  EXPECT_EQ(limits[22], 1) << "and frame 22 confirms it";
-  for (int f = 23; f <= 30; ++f) EXPECT_EQ(limits[f], 1) << f;
-  EXPECT_EQ(limits[31], 0) << "frame 31 probes all cores, still busy: stays on one";
-  EXPECT_EQ(limits[32], 1);
-  EXPECT_EQ(limits[41], 0) << "frame 41 probes all cores, idle again";
-  EXPECT_EQ(limits[42], 0) << "frame 42 confirms: back";
-  for (int f = 43; f <= 50; ++f) EXPECT_EQ(limits[f], 0) << f;
+  const std::vector<int> limits = run(choice, 80, cost);
+  EXPECT_EQ(limits[11], 1) << "frames 11-12 probe one thread while idle: lost, next in 10";
+  EXPECT_EQ(limits[12], 1);
+  for (int f = 13; f <= 21; ++f) EXPECT_EQ(limits[f], 0) << f;
+  EXPECT_EQ(limits[22], 1) << "frame 22, the probe's warm-up, while busy";
+  EXPECT_EQ(limits[23], 1) << "frame 23: faster";
+  EXPECT_EQ(limits[24], 1) << "frame 24 confirms it: switched, next probe in 10";
+  for (int f = 25; f <= 33; ++f) EXPECT_EQ(limits[f], 1) << f;
+  EXPECT_EQ(limits[34], 0) << "frames 34-35 probe all cores, still busy: lost, next in 20";
+  EXPECT_EQ(limits[35], 0);
+  for (int f = 36; f <= 54; ++f) EXPECT_EQ(limits[f], 1) << f;
+  EXPECT_EQ(limits[55], 0) << "frames 55-57 probe all cores, idle again, and switch back";
+  EXPECT_EQ(limits[56], 0);
+  EXPECT_EQ(limits[57], 0);
+  for (int f = 58; f <= 66; ++f) EXPECT_EQ(limits[f], 0) << f;
+  EXPECT_EQ(limits[67], 1) << "the next probe, a period after the switch";
   EXPECT_EQ(choice.switches(), 2);
 }
 
 TEST(ThreadChoice, OneFastProbeThatTheNextFrameDoesNotConfirmIsNoise) {
   ThreadChoice choice(0, 2, 10);
   const std::vector<int> limits = run(choice, 30, [](int threads, int f) {
-    return threads == 2 ? 1.0 : (f == 11 ? 0.5 : 1.6);  // a lucky frame 11
+    return threads == 2 ? 1.0 : (f == 12 ? 0.5 : 1.6);  // a lucky frame 12
   });
-  EXPECT_EQ(limits[12], 1) << "frame 12 probes again";
-  EXPECT_EQ(limits[13], 0) << "and it was slower: no switch";
+  EXPECT_EQ(limits[13], 1) << "frame 13 judges again";
+  EXPECT_EQ(limits[14], 0) << "and it was slower: no switch";
   EXPECT_EQ(choice.switches(), 0);
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,12 @@ Particles run_with_threads(const std::string& name, ThreadsOf threads_of, int fr
   const std::string scene = name.substr(0, plus);
   std::vector<std::string> overrides;
   if (plus != std::string::npos) overrides.push_back("method.transfer=" + name.substr(plus + 1));
-  Simulation sim(testing::bundled_scene(scene, overrides));
+  std::optional<Simulation> sim_storage;
+  {
+    ThreadLimit limit(threads_of(0));  // the seeding and the initial state too
+    sim_storage.emplace(testing::bundled_scene(scene, overrides));
+  }
+  Simulation& sim = *sim_storage;
   for (int f = 0; f < frames; ++f) {
     ThreadLimit limit(threads_of(f));
     sim.advance_frame();
