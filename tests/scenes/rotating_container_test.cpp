@@ -129,6 +129,14 @@ TEST(RotatingContainer, ApicKeepsItsAngularMomentumOverARevolutionAt64AndPicLose
   const double pic = runs[0].final_ratio(), apic = runs[2].final_ratio();
   EXPECT_GE(apic, 0.95);
   EXPECT_LT(pic, 0.9);
+  // The "APIC and FLIP within a few percent of the start": FLIP too. The exact flow is
+  // steady, so no scheme may gain energy (beyond the start-up rise of 1%, README), and the two
+  // low-dissipation ones keep more than 90% of it.
+  EXPECT_GE(runs[1].final_ratio(), 0.95) << "FLIP";
+  for (const RotationRun& r : runs) EXPECT_LE(r.final_energy_ratio(), 1.01);
+  EXPECT_GE(runs[1].final_energy_ratio(), 0.9) << "FLIP";
+  EXPECT_GE(runs[2].final_energy_ratio(), 0.9) << "APIC";
+  EXPECT_LT(runs[0].final_energy_ratio(), runs[2].final_energy_ratio()) << "PIC dissipates most";
 }
 
 // Spurious velocity where the measure is unambiguous: the exact flow is affine, so what the

@@ -48,29 +48,41 @@ TEST(TaylorGreen, ViscousEnergyDecayRateWithinFivePercentOfTheoryAt128WithAdvect
   EXPECT_LE(run.measure("rate_error"), 0.05);
 }
 
-// The split's loss at 32^2 (CFL 1, 1 s, inviscid): plain FLIP loses 7.7% of the energy and less
-// with a smaller step (the splitting error, first order in dt); with advection-reflection
-// 0.48%, 0.30% at CFL 0.5. Asserted: reflection loses under a fifth of plain FLIP's, and halving
-// the step buys it under a quarter of what it buys the plain split (the split's first-order
-// error is gone). (Until the density correction left sampling noise alone, reflection lost
-// 0.56% at either step: the correction's per-frame stirring cost as much as the split.)
+// The split's loss at 32^2 (CFL 1, 1 s, inviscid): plain FLIP loses 7.7% of the energy, less
+// with a smaller step: the splitting error, first order in dt. Measured (2026-12-24) against the
+// substeps the runs took (30 frames; the frame's splitting makes CFL 0.5 cost 90 substeps, not
+// 120): 34, 60, 90, 150, 270 substeps lose 13.0, 7.68, 5.83, 3.56, 2.02%, loss x substeps 4.4 to
+// 5.5. With advection-reflection 0.48%, 0.30% at CFL 0.5. Asserted: the plain loss falls at
+// order >= 0.8 in the step from CFL 1 to 0.125 (measured 0.89); reflection loses under a fifth
+// of plain FLIP's, and the step buys it under a quarter of what it buys the plain split (the
+// split's first-order error is gone). (Until the density correction left sampling noise alone,
+// reflection lost 0.56% at either step: the correction's per-frame stirring cost as much as the
+// split.)
 TEST(TaylorGreen, InviscidAdvectionReflectionRemovesTheSplittingLossAt32) {
   CaseSettings plain = testing::ci_settings(32), reflect = testing::ci_settings(32);
   reflect.advection_reflection = true;
-  CaseSettings plain_half = plain, reflect_half = reflect;
+  CaseSettings plain_half = plain, reflect_half = reflect, plain_eighth = plain;
   plain_half.cfl = reflect_half.cfl = 0.5;
+  plain_eighth.cfl = 0.125;
   const std::string src = testing::source_dir();
-  const double loss_plain = run_taylor_green(src, plain, false).error;
+  const CaseRun run_plain = run_taylor_green(src, plain, false);
+  const CaseRun run_plain_eighth = run_taylor_green(src, plain_eighth, false);
+  const double loss_plain = run_plain.error;
   const double loss_plain_half = run_taylor_green(src, plain_half, false).error;
   const double loss_reflect = run_taylor_green(src, reflect, false).error;
   const double loss_reflect_half = run_taylor_green(src, reflect_half, false).error;
+  const double order = std::log(loss_plain / run_plain_eighth.error) /
+                       std::log(static_cast<double>(run_plain_eighth.substeps) / run_plain.substeps);
   RecordProperty("loss_plain", std::to_string(loss_plain));
   RecordProperty("loss_plain_half", std::to_string(loss_plain_half));
   RecordProperty("loss_reflect", std::to_string(loss_reflect));
   RecordProperty("loss_reflect_half", std::to_string(loss_reflect_half));
+  RecordProperty("plain_order_in_dt", std::to_string(order));
+  ASSERT_GT(run_plain_eighth.substeps, 4 * run_plain.substeps);
+  EXPECT_GE(order, 0.8) << "the split's error, first order in dt";
   EXPECT_GT(loss_reflect, 0.0);
   EXPECT_LT(loss_reflect, 0.2 * loss_plain);
-  EXPECT_LT(loss_plain_half, 0.85 * loss_plain);  // the split's error falls with dt
+  EXPECT_LT(loss_plain_half, loss_plain);
   EXPECT_LT(loss_reflect - loss_reflect_half, 0.25 * (loss_plain - loss_plain_half));
 }
 
