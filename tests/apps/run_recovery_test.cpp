@@ -267,6 +267,10 @@ TEST_F(RunRecovery, ASignalDuringTheLastFrameEndsTheRunAsComplete) {
   while (std::chrono::steady_clock::now() < deadline &&
          !(fs::exists(dir / "stats.csv") && stats_rows(dir) >= 1))
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  // Well into frame 1: a signal right after frame 0's file can still reach tide before the loop
+  // starts frame 1 when tide is descheduled there (a CI run under load: "interrupted after
+  // frame 0", exit 130).
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   const int status = wait_for(pid);
   const std::string err = read_all(root_ / "stderr.txt");
