@@ -12,13 +12,16 @@
 
 namespace tide {
 
+double bytes_per_particle(const SceneConfig& config) {
+  return config.step.transfer == TransferScheme::kApic ? kBytesPerApicParticle : kBytesPerParticle;
+}
+
 MemoryEstimate estimate_memory(const SceneConfig& config, bool cheap_bound) {
   MemoryEstimate e;
   const double nx = static_cast<double>(config.grid.resolution[0]);
   const double ny = static_cast<double>(config.grid.resolution[1]);
   e.cells = nx * ny;
-  const double per_particle =
-      config.step.transfer == TransferScheme::kApic ? kBytesPerApicParticle : kBytesPerParticle;
+  const double per_particle = bytes_per_particle(config);
   if (cheap_bound) {
     e.particles = e.cells * config.particles.per_cell;
     e.bytes = e.cells * kBytesPerCell + e.particles * per_particle;

@@ -26,6 +26,9 @@ inline constexpr double kBytesPerCell = 500.0;
 inline constexpr double kBytesPerParticle = 60.0;
 inline constexpr double kBytesPerApicParticle = 90.0;
 
+// kBytesPerApicParticle with APIC's affine matrices, kBytesPerParticle otherwise.
+double bytes_per_particle(const SceneConfig& config);
+
 // The regions' area is measured on a lattice of at most 512 x 512 points over the domain
 // (points inside a fluid region and outside every collider at t = 0). With `cheap_bound`, a
 // domain full of liquid stands in for that measurement (an upper bound, no shape is tested).

@@ -1010,9 +1010,10 @@ std::vector<KeySpec> build_key_specs() {
                  return std::string(c.sort_particles ? "true" : "false");
                }});
   // threads
-  s.push_back({"threads", "integer >= 0", "threads", "Worker threads; 0 = all cores, except that tide run now and then runs a few frames on "
-               "one thread and goes on with one while that is measured faster (a busy machine; "
-               "apps/thread_choice.h). Results do not depend on it.",
+  s.push_back({"threads", "integer >= 0", "threads",
+               "Worker threads; 0 = all cores, except that tide run now and then runs a few "
+               "frames on one thread and goes on with one while that is measured faster (a "
+               "busy machine; apps/thread_choice.h). Results do not depend on it.",
                [](const Field& f, SceneConfig& c, ReadState&) {
                  c.threads = read_int(f, 0, "an integer >= 0");
                },
@@ -1261,11 +1262,9 @@ void check_fits_in_memory(const SceneConfig& config, const ReadState& state) {
     std::snprintf(text, sizeof(text), n < 1e7 ? "%.0f" : "%.3g", n);
     return std::string(text);
   };
-  const double per_particle =
-      config.step.transfer == TransferScheme::kApic ? kBytesPerApicParticle : kBytesPerParticle;
   const std::string counts = count(need.cells) + " cells at about " + count(kBytesPerCell) +
                              " bytes each, " + count(need.particles) + " particles at about " +
-                             count(per_particle) + " bytes each";
+                             count(bytes_per_particle(config)) + " bytes each";
   const std::string what = "the scene needs about " + format_bytes(need.bytes) +
                            " of memory at the start (" + counts + "), more than the " +
                            format_bytes(physical) +
