@@ -15,10 +15,12 @@
 // starts at frame kFirstProbe; after a switch the next comes `probe_every` frames later, after
 // a probe that lost twice as long as the last wait (the first wait half a period), up to
 // kMaxBackoff periods. Only all cores and one thread are tried: on a large machine with one
-// busy core, all but one would do better than either, and is not tried. Results do not depend on the thread count (bitwise; the scene
-// test Determinism), so only the wall time changes. A run that fixes `threads` (or --threads)
-// is never changed. On an idle machine the probes cost a frame at one thread's speed now and
-// then: under 1% at the default 60.
+// busy core, all but one would do better than either, and is not tried.
+//
+// Results do not depend on the thread count (bitwise; the scene test Determinism), so only the
+// wall time changes. A run that fixes `threads` (or --threads) is never changed. On an idle
+// machine the probes cost two frames at one thread's speed now and then: about 1% (measured,
+// README "On a busy machine").
 
 #include <cstddef>
 #include <deque>
