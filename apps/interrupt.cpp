@@ -19,7 +19,7 @@ std::atomic<std::int64_t> g_first_ns{0};  // CLOCK_MONOTONIC of the first; 0 whi
 static_assert(std::atomic<std::uint64_t>::is_always_lock_free, "the flag must be async-signal-safe");
 static_assert(std::atomic<std::int64_t>::is_always_lock_free, "the flag must be async-signal-safe");
 
-// A process that signals twice within this of its first signal sent one request twice.
+// A repeat within this of the first request may be that request sent twice (on_interrupt).
 constexpr std::int64_t kRepeatWindowNs = 1'000'000'000;
 
 std::int64_t monotonic_ns() {  // clock_gettime is async-signal-safe (POSIX.1-2008)

@@ -15,19 +15,19 @@ namespace {
 
 bool is_temporary(const fs::path& p) { return p.filename().string().find(".tmp.") != std::string::npos; }
 
+bool all_digits(const std::string& text) {
+  return !text.empty() &&
+         std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
 // NNNNN.EXT with a frame number of digits only.
 bool is_frame_file(const fs::path& p, const char* extension) {
-  const std::string stem = p.stem().string();
-  return p.extension() == extension && !stem.empty() &&
-         std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; });
+  return p.extension() == extension && all_digits(p.stem().string());
 }
 
 // The value of a string of 1 to 9 decimal digits; -1 for anything else.
 int digits_value(const std::string& text) {
-  if (text.empty() || text.size() > 9 ||
-      !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
-    return -1;
-  return std::stoi(text);
+  return text.size() <= 9 && all_digits(text) ? std::stoi(text) : -1;
 }
 
 std::vector<fs::path> entries(const fs::path& dir) {
