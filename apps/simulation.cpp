@@ -13,6 +13,7 @@
 #include "solvers/density_correction.h"
 #include "solvers/finite_check.h"
 #include "solvers/substep.h"
+#include "solvers/surface_curvature.h"
 #include "transfer/particle_bins.h"
 
 namespace tide {
@@ -21,6 +22,14 @@ Simulation::Simulation(const SceneConfig& config) : config_(config) {
   grid_ = make_grid(config_.grid);
   // Touch the grid once so a grid type that cannot simulate yet fails here, before any work.
   (void)grid_->num_cells();
+  // Likewise a stage the scene needs that this grid type does not have yet.
+  if (config_.step.surface_tension > 0.0) {
+    try {
+      require_surface_curvature_grid(*grid_);
+    } catch (const NotImplementedError& e) {
+      throw NotImplementedError(std::string("fluid.surface_tension: ") + e.what());
+    }
+  }
   solids_ = build_solid_geometry(*grid_, config_.colliders, config_.walls, 0.0);
   moving_solids_ = any_collider_moves(config_.colliders);
   make_solvers();

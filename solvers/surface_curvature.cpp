@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
+#include "core/error.h"
 #include "core/parallel.h"
 #include "grids/mac_grid.h"
 
@@ -158,11 +159,17 @@ double fitted_curvature(const MacGrid& g, const Crossings& cr, Index k) {
 
 }  // namespace
 
+void require_surface_curvature_grid(const Grid& grid) {
+  if (dynamic_cast<const MacGrid*>(&grid) == nullptr)
+    throw NotImplementedError("the free surface's curvature (surface tension) is implemented on "
+                              "the MAC grid only, not yet on '" + std::string(grid.type_name()) +
+                              "'");
+}
+
 void free_surface_curvature(const Grid& grid, const CellField& liquid_phi,
                             FaceField& face_curvature) {
-  const auto* mac = dynamic_cast<const MacGrid*>(&grid);
-  if (mac == nullptr)
-    throw std::invalid_argument("free_surface_curvature: only MAC grids are supported");
+  require_surface_curvature_grid(grid);
+  const auto* mac = static_cast<const MacGrid*>(&grid);
   face_curvature.setZero(grid.num_faces());
   const Crossings cr = find_crossings(*mac, liquid_phi);
   parallel_for(cr.faces.size(), [&](std::size_t k) {

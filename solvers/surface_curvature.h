@@ -33,11 +33,16 @@
 // neutral contact angle, the only one this model has. Colliders: no mirror (the level set
 // extends the liquid into them instead).
 //
-// MAC grids only (the level set's own fast path); other grids throw std::invalid_argument.
+// MAC grids only (the level set's own fast path); on other grids both functions below throw
+// NotImplementedError (see require_surface_curvature_grid).
 
 #include "grids/grid.h"
 
 namespace tide {
+
+// Throws NotImplementedError, naming the grid type, unless grid is a MAC grid: for a caller to
+// refuse a scene with surface tension before it runs.
+void require_surface_curvature_grid(const Grid& grid);
 
 // face_curvature (out, resized to num_faces): kappa [1/m] at x_I on every fluid-air face, 0 on
 // every other face.

@@ -12,10 +12,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/shapes.h"
 #include "grids/mac_grid.h"
+#include "grids/quadtree_grid.h"
 #include "grids/solid_geometry.h"
 #include "solvers/linear_solver_registry.h"
 #include "solvers/pressure_projection.h"
@@ -139,6 +142,19 @@ TEST(FreeSurfaceCurvature, IsClampedToOneOverTheCellSize) {
   ASSERT_FALSE(faces.empty());
   // Clamped, not the degenerate fit's 0: the drop's curvature is 40 / m, above 1/h = 32 / m.
   for (FaceId f : faces) EXPECT_DOUBLE_EQ(kappa[f], 32.0);
+}
+
+TEST(FreeSurfaceCurvature, OtherGridTypesAreNotImplementedYetAndSayWhich) {
+  const QuadtreeGrid quadtree(kUnit, 32, 32);
+  try {
+    require_surface_curvature_grid(quadtree);
+    FAIL() << "expected NotImplementedError";
+  } catch (const NotImplementedError& e) {
+    EXPECT_NE(std::string(e.what()).find("not yet on 'quadtree'"), std::string::npos) << e.what();
+  }
+  FaceField kappa;
+  EXPECT_THROW(free_surface_curvature(quadtree, CellField(), kappa), NotImplementedError);
+  EXPECT_NO_THROW(require_surface_curvature_grid(MacGrid(kUnit, 8, 8)));
 }
 
 // ---------------------------------------------------------------------------------------------
