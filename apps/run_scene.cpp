@@ -44,6 +44,7 @@ const std::vector<std::string>& stats_columns() {
     for (std::string_view stage : kStageNames) c.push_back("ms_" + std::string(stage));
     c.push_back("particles_emitted");  // by sources during the frame
     c.push_back("particles_drained");  // by drains during the frame
+    c.push_back("threads");            // the frame's thread count (0 in frame 0: no step ran)
     return c;
   }();
   return columns;
@@ -51,7 +52,8 @@ const std::vector<std::string>& stats_columns() {
 
 namespace {
 
-std::vector<double> stats_row(const FrameReport& r, const StateMeasures& m, std::size_t particles) {
+std::vector<double> stats_row(const FrameReport& r, const StateMeasures& m, std::size_t particles,
+                              int threads) {
   std::vector<double> row{static_cast<double>(r.frame),
                           r.time,
                           static_cast<double>(r.substeps),
@@ -77,7 +79,16 @@ std::vector<double> stats_row(const FrameReport& r, const StateMeasures& m, std:
   for (double ms : r.stage_ms) row.push_back(ms);
   row.push_back(static_cast<double>(r.particles_emitted));
   row.push_back(static_cast<double>(r.particles_drained));
+  row.push_back(threads);
   return row;
+}
+
+// The threads a frame's loops run on: what oneTBB's arena offers under the limits in force, as the
+// frame's team counts them (core/fork_join_team.cpp).
+int team_threads() {
+  return static_cast<int>(
+      std::min(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
+               static_cast<std::size_t>(tbb::this_task_arena::max_concurrency())));
 }
 
 std::string frame_name(int frame, const char* extension) {
@@ -173,7 +184,7 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
       log << "resuming from frame " << summary.resumed_from << " ("
           << summary.last_checkpoint.string() << ")\n";
   } else {
-    stats.add_row(stats_row(FrameReport{}, sim.measure(), summary.particles));
+    stats.add_row(stats_row(FrameReport{}, sim.measure(), summary.particles, 0));
     write_file_atomically(dir / "stats.csv", stats.csv());
     write_outputs(0);
   }
@@ -184,22 +195,21 @@ RunSummary run_scene(const SceneConfig& config, const RunOptions& options, std::
   const int first = summary.frames + 1;
   const int frames = config.time.frames;
   const int plain_every = std::max(1, frames / 10);
-  // All cores as the frame's team counts them (core/fork_join_team.cpp): what oneTBB's arena
-  // offers, under any limit already set.
-  const int cores = static_cast<int>(std::min(
-      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
-      static_cast<std::size_t>(tbb::this_task_arena::max_concurrency())));
+  // All cores, under any limit already set (`threads`).
+  const int cores = team_threads();
   ThreadChoice thread_choice(config.threads, cores, options.thread_probe_every);
   Stopwatch wall;
   for (int f = first; f <= frames && !interrupted(); ++f) {
     FrameReport report;
+    int threads = 0;
     {
       const ThreadLimit frame_threads(thread_choice.next_frame());
+      threads = team_threads();
       report = sim.advance_frame();
     }
     thread_choice.record(report.wall_ms, report.substeps);
     for (const std::string& w : report.warnings) log << "tide: warning: " << w << "\n";
-    stats.add_row(stats_row(report, sim.measure(), sim.state().particles.size()));
+    stats.add_row(stats_row(report, sim.measure(), sim.state().particles.size(), threads));
     write_file_atomically(dir / "stats.csv", stats.csv());
     write_outputs(f);
     summary.frames = f;

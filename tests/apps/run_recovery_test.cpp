@@ -112,7 +112,7 @@ class RunRecovery : public ::testing::Test {
   }
 
   // Same particle files byte for byte, and the same stats.csv but for the timing columns
-  // (wall_ms, *_ms, ms_*).
+  // (wall_ms, *_ms, ms_*) and `threads`, which `threads: 0` chooses from the frames' timings.
   static void expect_same_run(const fs::path& a, const fs::path& b) {
     const std::vector<std::string> files = files_in(a / "particles");
     ASSERT_FALSE(files.empty());
@@ -134,7 +134,7 @@ class RunRecovery : public ::testing::Test {
         const std::string& column = header[k];
         const bool timing = column.rfind("ms_", 0) == 0 ||
                             (column.size() > 3 && column.compare(column.size() - 3, 3, "_ms") == 0);
-        if (timing) continue;
+        if (timing || column == "threads") continue;
         EXPECT_EQ(x[k], y[k]) << "stats.csv row " << r << " column " << column;
       }
     }

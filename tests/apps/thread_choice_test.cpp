@@ -7,8 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
+
+#include "apps/run_scene.h"
+#include "apps/scene_config.h"
+#include "text_util.h"
 
 namespace tide {
 namespace {
@@ -96,6 +103,63 @@ TEST(ThreadChoice, AFixedThreadCountOrOneCoreIsNeverChanged) {
     EXPECT_EQ(limits, want) << "the run's own limit applies";
     EXPECT_EQ(choice.switches(), 0);
   }
+}
+
+// stats.csv's `threads` column: 0 in frame 0 (no step), then the count each frame ran on; under
+// `threads: 0` its frames on one thread are the ones the run's summary counts.
+std::vector<int> threads_column(const std::filesystem::path& stats) {
+  const std::vector<std::string> lines = testing::lines_of(testing::read_all(stats));
+  EXPECT_FALSE(lines.empty());
+  const std::vector<std::string> header = testing::split(lines.at(0), ',');
+  EXPECT_EQ(header.back(), "threads");
+  std::vector<int> column;
+  for (std::size_t r = 1; r < lines.size(); ++r)
+    column.push_back(std::stoi(testing::split(lines[r], ',').back()));
+  return column;
+}
+
+TEST(ThreadChoice, StatsCsvNamesTheThreadCountOfEveryFrame) {
+  const std::filesystem::path root =
+      std::filesystem::temp_directory_path() /
+      ("tide_threads_column_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  std::filesystem::remove_all(root);
+  const std::string scene = std::string(TIDE_SOURCE_DIR) + "/configs/dam_break.yaml";
+  const int frames = 12;
+  auto run = [&](const std::string& name, int threads, int probe_every) {
+    SceneConfig config = load_scene_config(
+        scene, {"domain.resolution=[32,32]", "threads=" + std::to_string(threads),
+                "time.frames=" + std::to_string(frames), "output.particle_format=none",
+                "output.dir=" + (root / name).string()});
+    std::ostringstream log;
+    RunOptions options;
+    options.quiet = true;
+    options.thread_probe_every = probe_every;
+    return run_scene(config, options, log);
+  };
+
+  run("one", 1, ThreadChoice::kDefaultProbeEvery);
+  const std::vector<int> one = threads_column(root / "one" / "stats.csv");
+  ASSERT_EQ(one.size(), static_cast<std::size_t>(frames + 1));
+  EXPECT_EQ(one[0], 0);
+  for (int f = 1; f <= frames; ++f) EXPECT_EQ(one[f], 1) << "frame " << f;
+
+  // Adaptive, probing often: every frame on all cores or on one, and as many on one as the
+  // summary says (on a one-core machine, all of them and none counted as a switch).
+  const RunSummary adaptive = run("adaptive", 0, 3);
+  const std::vector<int> counts = threads_column(root / "adaptive" / "stats.csv");
+  ASSERT_EQ(counts.size(), static_cast<std::size_t>(frames + 1));
+  EXPECT_EQ(counts[0], 0);
+  int cores = 0, on_one = 0;
+  for (int f = 1; f <= frames; ++f) cores = std::max(cores, counts[f]);
+  for (int f = 1; f <= frames; ++f) {
+    EXPECT_TRUE(counts[f] == 1 || counts[f] == cores) << "frame " << f << ": " << counts[f];
+    on_one += counts[f] == 1 && cores > 1;
+  }
+  EXPECT_EQ(on_one, adaptive.frames_on_one_thread);
+  if (cores > 1) {
+    EXPECT_GE(on_one, 1) << "probes every 3 frames from frame " << ThreadChoice::kFirstProbe;
+  }
+  std::filesystem::remove_all(root);
 }
 
 }  // namespace
