@@ -12,18 +12,19 @@ namespace {
 struct Entry {
   std::string_view name;
   std::string_view summary;  // one line for `tide grids`
+  bool complete;             // implements every operation (see grid_type_complete)
   std::function<std::unique_ptr<Grid>(const GridConfig&)> make;
 };
 
 // Registered grid types. Adding one: a class behind grids/grid.h and a line here (grids/README.md).
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries{
-      {"mac", "regular face-centred (MAC) grid",
+      {"mac", "regular face-centred (MAC) grid", true,
        [](const GridConfig& c) {
          return std::make_unique<MacGrid>(c.domain, c.resolution[0], c.resolution[1]);
        }},
       {"quadtree", "adaptive quadtree: registered slot, not implemented yet (grids/README.md)",
-       [](const GridConfig& c) {
+       false, [](const GridConfig& c) {
          return std::make_unique<QuadtreeGrid>(c.domain, c.resolution[0], c.resolution[1]);
        }},
   };
@@ -42,6 +43,12 @@ std::string_view grid_type_summary(std::string_view name) {
   for (const Entry& e : registry())
     if (e.name == name) return e.summary;
   return {};
+}
+
+bool grid_type_complete(std::string_view name) {
+  for (const Entry& e : registry())
+    if (e.name == name) return e.complete;
+  return false;
 }
 
 std::unique_ptr<Grid> make_grid(const GridConfig& config) {

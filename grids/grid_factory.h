@@ -17,11 +17,16 @@ struct GridConfig {
   std::array<Index, 2> resolution{64, 64};      // cells along x and y (finest level on a quadtree)
 };
 
-// Throws InputError for an unknown type (listing the known ones) or a bad size/resolution, and
-// NotImplementedError for a registered type that cannot simulate yet.
+// Throws InputError for an unknown type (listing the known ones) or a bad size/resolution. A
+// registered type that cannot simulate yet is built; its missing operations throw
+// NotImplementedError when called (Simulation calls one first, before any work).
 std::unique_ptr<Grid> make_grid(const GridConfig& config);
 std::vector<std::string_view> grid_type_names();
 // What a registered type is and whether it can simulate yet (empty for an unknown name).
 std::string_view grid_type_summary(std::string_view name);
+// Whether a registered type implements the whole Grid interface (false for a slot or a type
+// being written, and for an unknown name). The conformance suite skips a test that reaches an
+// unimplemented operation only on a type that is not complete; on a complete one it fails.
+bool grid_type_complete(std::string_view name);
 
 }  // namespace tide

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
@@ -18,15 +19,16 @@
 namespace tide {
 namespace {
 
-// The message of the NotImplementedError that body throws, or "" when it throws none.
+// The message of the NotImplementedError that body throws (never empty), or nullopt when it
+// throws none.
 template <class Body>
-std::string unimplemented_operation(const Body& body) {
+std::optional<std::string> unimplemented_operation(const Body& body) {
   try {
     body();
   } catch (const NotImplementedError& e) {
-    return e.what();
+    return *e.what() != '\0' ? std::string(e.what()) : "an operation (NotImplementedError)";
   }
-  return "";
+  return std::nullopt;
 }
 
 // A grid type half done, as a new one is while it is written: a MAC grid whose interpolation
@@ -81,13 +83,18 @@ class GridConformance : public ::testing::TestWithParam<std::string_view> {
                 ? std::make_unique<HalfDoneGrid>(config.domain, config.resolution)
                 : make_grid(config);
   }
-  // Runs a test's body. An operation the type does not implement yet (NotImplementedError)
-  // skips the test, naming the operation, instead of failing it: a type can be filled in one
-  // operation at a time and the suite shows what is left.
+  // Runs a test's body. On a type that is not complete yet (grid_type_complete), an operation
+  // it does not implement (NotImplementedError) skips the test, naming the operation: a type
+  // can be filled in one operation at a time and the suite shows what is left. On a complete
+  // type the same is a failure.
   template <class Body>
   void conform(const Body& body) {
-    const std::string missing = unimplemented_operation(body);
-    if (!missing.empty()) GTEST_SKIP() << missing;
+    const std::optional<std::string> missing = unimplemented_operation(body);
+    if (!missing) return;
+    if (grid_type_complete(GetParam()))
+      ADD_FAILURE() << GetParam() << " is registered as complete, but: " << *missing;
+    else
+      GTEST_SKIP() << *missing;
   }
   std::vector<Vec2> random_points(int n, double inset) const {
     std::mt19937 rng(7);
@@ -283,11 +290,17 @@ INSTANTIATE_TEST_SUITE_P(AHalfDoneGrid, GridConformance, ::testing::Values(kHalf
 
 TEST(GridConformanceSkip, NamesTheOperationAGridDoesNotImplementYet) {
   const HalfDoneGrid grid(Box2{Vec2(0.0, 0.0), Vec2(1.0, 1.0)}, {4, 4});
-  EXPECT_EQ(unimplemented_operation([&] { (void)grid.num_cells(); }), "");
+  EXPECT_EQ(unimplemented_operation([&] { (void)grid.num_cells(); }), std::nullopt);
   EXPECT_EQ(unimplemented_operation([&] { (void)grid.cell_stencil(Vec2(0.5, 0.5)); }),
             "half_done grid: cell_stencil is not implemented yet");
+  EXPECT_EQ(unimplemented_operation([] { throw NotImplementedError(""); }),
+            "an operation (NotImplementedError)");
   // Other errors are not a skip: they reach the test, which fails.
-  EXPECT_THROW(unimplemented_operation([] { throw InputError("bad"); }), InputError);
+  EXPECT_THROW((void)unimplemented_operation([] { throw InputError("bad"); }), InputError);
+  // Only a type that is not complete may skip: the MAC grid may not.
+  EXPECT_TRUE(grid_type_complete("mac"));
+  EXPECT_FALSE(grid_type_complete("quadtree"));
+  EXPECT_FALSE(grid_type_complete(kHalfDone));
 }
 
 TEST(QuadtreeGrid, UnimplementedOperationsThrowNotImplemented) {
