@@ -27,7 +27,8 @@ Simulation::Simulation(const SceneConfig& config) : config_(config) {
     try {
       require_surface_curvature_grid(*grid_);
     } catch (const NotImplementedError& e) {
-      throw NotImplementedError(std::string("fluid.surface_tension: ") + e.what());
+      throw NotImplementedError(std::string("surface tension (fluid.surface_tension > 0): ") +
+                                e.what());
     }
   }
   solids_ = build_solid_geometry(*grid_, config_.colliders, config_.walls, 0.0);

@@ -161,9 +161,8 @@ double fitted_curvature(const MacGrid& g, const Crossings& cr, Index k) {
 
 void require_surface_curvature_grid(const Grid& grid) {
   if (dynamic_cast<const MacGrid*>(&grid) == nullptr)
-    throw NotImplementedError("the free surface's curvature (surface tension) is implemented on "
-                              "the MAC grid only, not yet on '" + std::string(grid.type_name()) +
-                              "'");
+    throw NotImplementedError("the free surface's curvature is not implemented yet on '" +
+                              std::string(grid.type_name()) + "' grids, only on the MAC grid");
 }
 
 void free_surface_curvature(const Grid& grid, const CellField& liquid_phi,

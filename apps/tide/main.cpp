@@ -329,7 +329,7 @@ int cmd_run(Args& args) {
   tide::RunSummary summary;
   try {
     summary = tide::run_scene(config, options, std::cerr);
-  } catch (const tide::NotImplementedError& e) {  // the grid type's (the only one a run meets)
+  } catch (const tide::NotImplementedError& e) {  // the grid type's: an operation or a stage
     throw tide::NotImplementedError(config.grid_type_at + ": " + e.what());
   }
   // 128 + SIGINT, the shell's status for Ctrl-C, for SIGTERM as well (issue 6).
@@ -452,7 +452,7 @@ int cmd_bench(Args& args) {
       return 0;
     }
     tide::run_bench(config, options, std::cout);
-  } catch (const tide::NotImplementedError& e) {  // the grid type's (the only one a run meets)
+  } catch (const tide::NotImplementedError& e) {  // the grid type's: an operation or a stage
     throw tide::NotImplementedError(config.grid_type_at + ": " + e.what());
   }
   return 0;

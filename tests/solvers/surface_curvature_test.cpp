@@ -150,7 +150,7 @@ TEST(FreeSurfaceCurvature, OtherGridTypesAreNotImplementedYetAndSayWhich) {
     require_surface_curvature_grid(quadtree);
     FAIL() << "expected NotImplementedError";
   } catch (const NotImplementedError& e) {
-    EXPECT_NE(std::string(e.what()).find("not yet on 'quadtree'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not implemented yet on 'quadtree' grids"), std::string::npos) << e.what();
   }
   FaceField kappa;
   EXPECT_THROW(free_surface_curvature(quadtree, CellField(), kappa), NotImplementedError);
