@@ -785,25 +785,33 @@ TEST_F(CliTest, PlotDrawsTheStatsOfARun) {
   auto near = [](tide::Rgba a, tide::Rgba b) {
     return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) < 60;
   };
-  int blue = 0, ink = 0;
-  for (const tide::Rgba& c : plot.pixels) {
-    blue += near(c, tide::series_colour(0));
-    ink += c == tide::kInkColour;
-  }
-  EXPECT_GT(blue, 1000);  // five panels of lines across 600 px of axes
+  int ink = 0;
+  for (const tide::Rgba& c : plot.pixels) ink += c == tide::kInkColour;
   EXPECT_GT(ink, 5000);
-  // The residual panel (bottom left; 3 rows x 2 columns of panels): its red line runs from the
-  // first to the last frame, so it reaches most pixel columns of the panel's axis. Counted there only,
-  // because the wall-time panel beside it may draw a stage in the same colour, and timings vary.
-  std::vector<char> column_has_red(plot.width / 2, 0);
-  for (int y = 2 * plot.height / 3; y < plot.height; ++y)
-    for (int x = 0; x < plot.width / 2; ++x)
-      if (near(plot.pixels[static_cast<std::size_t>(y) * plot.width + x], tide::series_colour(3)))
-        column_has_red[x] = 1;
-  const int red_columns = static_cast<int>(std::count(column_has_red.begin(), column_has_red.end(), 1));
-  // 211 of the 400 columns here (the axis is about 300 px wide and the line spans frames 1-6
-  // of its 0-6 range); at least half the axis width.
-  EXPECT_GT(red_columns, 150) << red_columns << " of " << plot.width / 2;
+  // The panels are 3 rows x 2 columns: energy, volume drift; substeps, pressure iterations;
+  // the residual (red), the wall time per stage. Each line runs from its first frame to the
+  // last, so it reaches most pixel columns of its panel's axis: in each of the five panels
+  // whose values do not depend on timing, count the columns that hold the line's colour.
+  // (The wall-time panel is left out: its lines follow the machine's load.)
+  auto columns_with = [&](tide::Rgba colour, int panel) {
+    const int pw = plot.width / 2, ph = plot.height / 3;
+    const int x0 = (panel % 2) * pw, y0 = (panel / 2) * ph;
+    int count = 0;
+    for (int x = x0; x < x0 + pw; ++x) {
+      bool found = false;
+      for (int y = y0; y < y0 + ph && !found; ++y)
+        found = near(plot.pixels[static_cast<std::size_t>(y) * plot.width + x], colour);
+      count += found;
+    }
+    return count;
+  };
+  // Of a panel's 400 columns the axis takes about 300 and a line spans frames 0 or 1 to 6 of its
+  // 0-6 range; measured 173, 182, 164, 222 blue columns and 211 red: at least 40% of the axis
+  // in each (a line drawn across the panel, whatever shape later solver changes give it).
+  for (int panel = 0; panel < 4; ++panel) {
+    EXPECT_GT(columns_with(tide::series_colour(0), panel), 120) << "panel " << panel;
+  }
+  EXPECT_GT(columns_with(tide::series_colour(3), 4), 150) << "the residual panel";
   // --out elsewhere.
   EXPECT_EQ(tide({"plot", out.string(), "--out", (work_ / "p.png").string()}).status, 0);
   EXPECT_EQ(tide::read_png(work_ / "p.png").width, 1200);
