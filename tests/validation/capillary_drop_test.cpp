@@ -114,7 +114,8 @@ TEST(CapillaryDrop, StaticDropHoldsTheLaplacePressureWithBoundedSpuriousCurrents
 
 TEST(CapillaryDrop, ModeTwoOscillatesWithRayleighsPeriod) {
   // 2D: omega^2 = (n^3 - n) sigma / (rho R^3) = 6 sigma / (rho R^3), R the radius of the drop
-  // at rest (R_phi above, averaged over the run). eps = 0.1, R = 16 cells at 64^2.
+  // at rest (R_phi above, averaged over the run). eps = 0.1, R = 16 cells at 64^2. Measured:
+  // +6.1% (9 crossings over 5 periods).
   const int n = 64;
   const double eps = 0.1;
   const double r0 = kRadius / std::sqrt(1.0 + 0.5 * eps * eps);  // the area of the circle R
@@ -123,7 +124,7 @@ TEST(CapillaryDrop, ModeTwoOscillatesWithRayleighsPeriod) {
   };
   const double nominal = period_of(kRadius);  // 1.014 s
   const double fps = 40.0 / nominal;          // 40 frames per period
-  const int frames = 80;
+  const int frames = 200;                     // 5 periods: 9 or 10 zero crossings
   Simulation sim(drop_scene(n, mode_two(r0, eps), fps, frames));
   std::vector<double> t, m;
   double radius_sum = 0.0;
@@ -133,14 +134,27 @@ TEST(CapillaryDrop, ModeTwoOscillatesWithRayleighsPeriod) {
     m.push_back(mode_two_moment(s.state().particles));
     if (s.frame() > 0) radius_sum += fluid_radius(s) / frames;
   }, run);
-  // Zero crossings of the moment, linearly interpolated: T/4, 3T/4, ...
+  // Zero crossings of the moment, linearly interpolated: T/4, 3T/4, ... The period is twice the
+  // least-squares slope of crossing time against crossing number. (Over 2 periods, from the
+  // first and last of 3 crossings, the estimate moved by 2-5% of T when the solver changed in
+  // ways that leave the period alone, e.g. the curvature fit's radius.)
   std::vector<double> crossings;
   for (std::size_t k = 1; k < m.size(); ++k)
     if ((m[k - 1] > 0.0) != (m[k] > 0.0))
       crossings.push_back(t[k - 1] + (t[k] - t[k - 1]) * m[k - 1] / (m[k - 1] - m[k]));
-  ASSERT_GE(crossings.size(), 3u);
-  const double measured =
-      (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1) * 2.0;
+  ASSERT_GE(crossings.size(), 8u);
+  const double count = static_cast<double>(crossings.size());
+  double mean_k = 0.0, mean_t = 0.0;
+  for (std::size_t k = 0; k < crossings.size(); ++k) {
+    mean_k += static_cast<double>(k) / count;
+    mean_t += crossings[k] / count;
+  }
+  double sk = 0.0, skk = 0.0;
+  for (std::size_t k = 0; k < crossings.size(); ++k) {
+    sk += (static_cast<double>(k) - mean_k) * (crossings[k] - mean_t);
+    skk += (static_cast<double>(k) - mean_k) * (static_cast<double>(k) - mean_k);
+  }
+  const double measured = 2.0 * sk / skk;
   const double theory = period_of(radius_sum);
   RecordProperty("period_measured", std::to_string(measured));
   RecordProperty("period_theory_fluid_radius", std::to_string(theory));
