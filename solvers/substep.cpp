@@ -57,7 +57,11 @@ double stable_time_step(double max_speed, double cfl, double h, double max_dt,
 }
 
 double next_substep(double remaining, double cfl_dt) {
-  if (cfl_dt >= remaining) return remaining;
+  // A remainder within round-off of the CFL step is taken whole. The CFL step is capped at the
+  // frame's length, and a frame's remainder (frame_end - frame_start, each a multiple of
+  // 1 / fps) can exceed that length by an ulp: compared exactly, a frame the CFL rule does not
+  // limit was split into two half steps (a resting pool: 548 substeps for 480 frames).
+  if (cfl_dt >= remaining * (1.0 - 1e-12)) return remaining;
   if (2.0 * cfl_dt > remaining) return 0.5 * remaining;
   return cfl_dt;
 }

@@ -45,6 +45,7 @@ double stable_time_step(double max_speed, double cfl, double h, double max_dt,
 
 // Splits the remaining time of a frame: the next substep length given the CFL step, avoiding a
 // sliver of a step at the end (a step longer than half the remainder is split in two equal ones).
+// A remainder within 1e-12 (relative) of the CFL step is one step.
 double next_substep(double remaining, double cfl_dt);
 
 }  // namespace tide

@@ -14,6 +14,7 @@ struct SpeedHistory {
   double second_half_max = 0.0;
   double second_half_first_quarter_max = 0.0;  // frames 50%..75%
   double second_half_last_quarter_max = 0.0;   // frames 75%..100%
+  long substeps = 0;
 };
 
 SpeedHistory run_pool(const std::vector<std::string>& overrides) {
@@ -22,7 +23,7 @@ SpeedHistory run_pool(const std::vector<std::string>& overrides) {
   EXPECT_EQ(frames, 240);  // 4 s at 60 fps
   SpeedHistory h;
   for (int f = 1; f <= frames; ++f) {
-    sim.advance_frame();
+    h.substeps += sim.advance_frame().substeps;
     const double v = sim.measure().max_speed;
     EXPECT_TRUE(std::isfinite(v));
     if (f <= frames / 2) {
@@ -42,6 +43,10 @@ TEST(HydrostaticPool, LatticeSeededPoolStaysAtRestBelow1e4MetresPerSecond) {
   const SpeedHistory h = run_pool({"particles.seeding=lattice"});
   EXPECT_LT(h.first_half_max, 1e-4);
   EXPECT_LT(h.second_half_max, 1e-4);
+  // At rest the CFL step, sqrt(cfl h / g) = 0.032 s (h = 10 mm), is longer than a frame: one
+  // substep a frame. (Two half steps in some frames before the frame's remainder was compared
+  // with the CFL step up to round-off: 292 for the 240 frames.)
+  EXPECT_EQ(h.substeps, 240);
 }
 
 // Measured: 0.0061 m/s in the first 2 s, 0.0019 in the last 2 (0.0069 / 0.0023 and 0.0057 /

@@ -309,6 +309,23 @@ TEST(NextSubstep, FillsTheFrameExactlyWithoutASliver) {
   EXPECT_DOUBLE_EQ(next_substep(0.75, 1.0), 0.75);
 }
 
+TEST(NextSubstep, AFrameTheCflStepDoesNotLimitIsOneStepWhateverItsRoundOff) {
+  // The CFL step capped at the frame's length 1 / fps; the frame's remainder as the simulation
+  // computes it, frame_end - frame_start, which for some frames exceeds 1 / fps by an ulp.
+  for (double fps : {24.0, 30.0, 60.0, 100.0}) {
+    const double frame_dt = 1.0 / fps;
+    int over = 0;
+    for (int f = 1; f <= 2000; ++f) {
+      const double remaining = f * frame_dt - (f - 1) * frame_dt;
+      over += remaining > frame_dt;
+      EXPECT_EQ(next_substep(remaining, frame_dt), remaining) << "fps " << fps << " frame " << f;
+    }
+    if (fps == 60.0) {
+      EXPECT_GT(over, 0) << "the case this test is for: some remainders exceed 1 / 60";
+    }
+  }
+}
+
 TEST(CflSpeed, FluidCellVelocityComponentIsTheLargestCellCentreMeanOverLiquidCells) {
   // u = (2x - 1, 3y) sampled on faces: the mean of a cell's two x-faces is 2 x_c - 1 and of its
   // two y-faces 3 y_c, exactly (up to round-off). Only cells with phi < 0 count.
