@@ -575,10 +575,13 @@ TEST_F(CliTest, NonConvergenceFailExitsThreeNamingFrameSubstepAndStage) {
 
 // Too many substeps is a failure of the time step, named as the others are.
 TEST_F(CliTest, TooManySubstepsExitsThreeNamingFrameSubstepAndStage) {
+  // CFL 0.05: the step is shorter than a frame from the start (at rest, sqrt(0.05 h / g) =
+  // 0.016 s at h = 2 m / 40, against 1 / 60 s), so the first frame needs a second substep.
   const Result r = tide({"run", kDamBreak, "--frames", "3", "--out", (work_ / "substeps").string(),
-                         "--set", kSmall, "--set", "time.max_substeps=1", "--quiet"});
+                         "--set", kSmall, "--set", "time.cfl=0.05", "--set", "time.max_substeps=1",
+                         "--quiet"});
   EXPECT_EQ(r.status, 3) << r.err;
-  EXPECT_TRUE(std::regex_search(r.err, std::regex("frame [0-9]+, substep 2, stage time step")))
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("frame 1, substep 2, stage time step")))
       << r.err;
   EXPECT_TRUE(contains(r.err, "time.max_substeps = 1")) << r.err;
 }
@@ -779,12 +782,8 @@ TEST_F(CliTest, PlotDrawsTheStatsOfARun) {
   const tide::Image plot = tide::read_png(out / "plot.png");
   EXPECT_EQ(plot.width, 800);
   EXPECT_EQ(plot.height, 720);
-  // Lines in the series colours (the first series blue in every panel, the residual red; the
-  // lines are antialiased, so "in the colour" is within a small distance) and ink for axes,
-  // ticks and labels.
-  auto near = [](tide::Rgba a, tide::Rgba b) {
-    return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) < 60;
-  };
+  // Ink for axes, ticks and labels, and lines in the series colours (the first series blue in
+  // every panel, the residual red).
   int ink = 0;
   for (const tide::Rgba& c : plot.pixels) ink += c == tide::kInkColour;
   EXPECT_GT(ink, 5000);
@@ -792,26 +791,34 @@ TEST_F(CliTest, PlotDrawsTheStatsOfARun) {
   // the residual (red), the wall time per stage. Each line runs from its first frame to the
   // last, so it reaches most pixel columns of its panel's axis: in each of the five panels
   // whose values do not depend on timing, count the columns that hold the line's colour.
-  // (The wall-time panel is left out: its lines follow the machine's load.)
-  auto columns_with = [&](tide::Rgba colour, int panel) {
+  // (The wall-time panel is left out: its lines follow the machine's load.) A pixel counts when
+  // it leans to the line's hue (blue: b well above r and above g; red: r well above b and above
+  // g), so a line blended into two rows, or over a grid line, still counts; the page, the grid
+  // and the ink are grey.
+  auto tinted = [](tide::Rgba c, bool blue) {
+    return blue ? c.b - c.r > 30 && c.b > c.g : c.r - c.b > 30 && c.r > c.g;
+  };
+  auto columns_with = [&](bool blue, int panel) {
     const int pw = plot.width / 2, ph = plot.height / 3;
     const int x0 = (panel % 2) * pw, y0 = (panel / 2) * ph;
     int count = 0;
     for (int x = x0; x < x0 + pw; ++x) {
       bool found = false;
       for (int y = y0; y < y0 + ph && !found; ++y)
-        found = near(plot.pixels[static_cast<std::size_t>(y) * plot.width + x], colour);
+        found = tinted(plot.pixels[static_cast<std::size_t>(y) * plot.width + x], blue);
       count += found;
     }
     return count;
   };
-  // Of a panel's 400 columns the axis takes about 300 and a line spans frames 0 or 1 to 6 of its
-  // 0-6 range; measured 173, 182, 164, 222 blue columns and 211 red: at least 40% of the axis
-  // in each (a line drawn across the panel, whatever shape later solver changes give it).
+  // Of a panel's 400 columns the axis takes about 330, and a line spans frames 0 (energy,
+  // volume) or 1 (the solver's counts) to 6 of its 0-6 range: measured 327, 327, 273, 273 blue
+  // columns and 273 red. At least 200 in each: a line drawn across the panel.
+  ASSERT_EQ(tide::series_colour(0), (tide::Rgba{31, 119, 180, 255}));
+  ASSERT_EQ(tide::series_colour(3), (tide::Rgba{214, 39, 40, 255}));
   for (int panel = 0; panel < 4; ++panel) {
-    EXPECT_GT(columns_with(tide::series_colour(0), panel), 120) << "panel " << panel;
+    EXPECT_GT(columns_with(true, panel), 200) << "panel " << panel;
   }
-  EXPECT_GT(columns_with(tide::series_colour(3), 4), 150) << "the residual panel";
+  EXPECT_GT(columns_with(false, 4), 200) << "the residual panel";
   // --out elsewhere.
   EXPECT_EQ(tide({"plot", out.string(), "--out", (work_ / "p.png").string()}).status, 0);
   EXPECT_EQ(tide::read_png(work_ / "p.png").width, 1200);

@@ -444,8 +444,13 @@ TEST(ThinWall, SlowOffsetByHalfACellAtCfl5NothingLeaksOverTheFullRun) {
 // their faces: a single particle fell at 0.88 g); gravity now acts on every face beside a liquid
 // cell (solvers/body_force.h). The free falls take a fraction of a second and run in the default
 // suite; the splash, 12 s, is Slow.
+// Without the density correction, which moves a lone particle (0.26 mm, 2.6% of a cell, in the
+// third frame): the bound is the integrator's, and the correction is no part of it. (Until the
+// twenty-first session the check ran with it and passed because the third frame was split into
+// two half steps by a round-off in the substep rule, solvers/substep.h.)
 TEST(SingleParticle, FallsFreely) {
-  run_stress_scene(find_case("single_particle"), 60, {}, with<FallsFreely>());
+  run_stress_scene(find_case("single_particle"), 60, {"solver.density_correction.strength=0"},
+                   with<FallsFreely>());
 }
 
 TEST(ThinSheet, FallsAsOneSheet) {
