@@ -10,9 +10,6 @@
 #include <optional>
 #include <ostream>
 
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
-
 #include "apps/checkpoint.h"
 #include "apps/frame_render.h"
 #include "apps/interrupt.h"
@@ -22,6 +19,7 @@
 #include "apps/simulation.h"
 #include "apps/video.h"
 #include "core/error.h"
+#include "core/fork_join_team.h"
 #include "core/parallel.h"
 #include "core/timer.h"
 
@@ -81,14 +79,6 @@ std::vector<double> stats_row(const FrameReport& r, const StateMeasures& m, std:
   row.push_back(static_cast<double>(r.particles_drained));
   row.push_back(threads);
   return row;
-}
-
-// The threads a frame's loops run on: what oneTBB's arena offers under the limits in force, as the
-// frame's team counts them (core/fork_join_team.cpp).
-int team_threads() {
-  return static_cast<int>(
-      std::min(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
-               static_cast<std::size_t>(tbb::this_task_arena::max_concurrency())));
 }
 
 std::string frame_name(int frame, const char* extension) {

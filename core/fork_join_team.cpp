@@ -133,11 +133,15 @@ void ForkJoinTeam::help() {
   running_helpers_.fetch_sub(1);
 }
 
-TeamRegion::TeamRegion(int max_threads) {
-  if (t_led_team != nullptr || t_in_chunk) return;  // nested: the outer region serves
-  int threads = static_cast<int>(std::min<std::size_t>(
+int team_threads() {
+  return static_cast<int>(std::min<std::size_t>(
       tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
       static_cast<std::size_t>(tbb::this_task_arena::max_concurrency())));
+}
+
+TeamRegion::TeamRegion(int max_threads) {
+  if (t_led_team != nullptr || t_in_chunk) return;  // nested: the outer region serves
+  int threads = team_threads();
   if (max_threads > 0) threads = std::min(threads, max_threads);
   if (threads <= 1) return;
   team_.reset(new ForkJoinTeam(threads - 1));

@@ -81,6 +81,10 @@ class ForkJoinTeam {
   std::exception_ptr error_;
 };
 
+// The threads a team opened now would have: what oneTBB's arena offers under the
+// max_allowed_parallelism limit in force (ThreadLimit, core/parallel.h).
+int team_threads();
+
 // Opens a team on the calling thread for the scope: up to threads - 1 helpers (threads: the
 // oneTBB thread limit in force, or `max_threads` if smaller and > 0). With one thread allowed,
 // or inside another region, it does nothing and loops behave as without it.
