@@ -1,6 +1,7 @@
 // The conformance suite every registered grid type runs (INSTANTIATE over grid_type_names(), so a
-// newly registered type is tested automatically). A test that reaches an operation the type does
-// not implement yet is reported as skipped, naming the operation; the others run.
+// newly registered type is tested automatically). On a type registered as not complete, a test
+// that reaches an operation it does not implement yet is reported as skipped, naming the
+// operation, and the others run; on a complete type that is a failure.
 
 #include <gtest/gtest.h>
 

@@ -446,7 +446,7 @@ TEST(ProjectPressure, APistonPushesTheLiquidAboveItUpAtItsOwnSpeed) {
   // faces the piston's top cuts (w = 0.3) are vertical, where its normal velocity is 0.
   const MacGrid grid(kUnit, 32, 32);
   const double h = 1.0 / 32.0, U = 0.7;
-  Collider piston{Shape::box(Vec2(-1.0, -1.0), Vec2(2.0, 0.2 + 0.3 * h))};
+  Collider piston{Shape::box(Vec2(-1.0, -1.0), Vec2(2.0, 0.2 + 0.3 * h)), {}, {}};
   piston.motion.velocity = Vec2(0.0, U);
   const SolidGeometry solids = build_solid_geometry(grid, {piston}, WallMaterials{}, 0.0);
   ASSERT_TRUE(solids.has_moving_solids());
