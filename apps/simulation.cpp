@@ -59,6 +59,10 @@ void Simulation::make_solvers() {
   density_solver.tolerance = std::max(density_solver.tolerance, 1e-2);
   density_solver.on_nonconvergence = NonConvergencePolicy::kWarn;
   density_solver_ = make_linear_solver(density_solver);
+  // A solver that cannot work on this grid type is refused now, not at its first solve (after
+  // frame 0 is written). The density correction's solver is the pressure solver's method.
+  pressure_solver_->require_grid(*grid_);
+  if (config_.step.viscosity > 0.0) viscosity_solver_->require_grid(*grid_);
 }
 
 void Simulation::set_parameters(const StepParams& step, const TimeParams& time) {

@@ -68,6 +68,10 @@ class LinearSolver {
     return solve_scaled(a, SystemLayout{}, b, x, tolerance_scale);
   }
   virtual std::string_view name() const = 0;
+  // Throws InputError when this solver cannot solve the systems of a `grid` of this type (a
+  // solver built on one grid type's structure); a run calls it for each solver it will use
+  // before its first frame. Solvers that only need the matrix accept every grid.
+  virtual void require_grid(const Grid& /*grid*/) const {}
 
  protected:
   virtual SolveReport solve_scaled(const SparseMatrix& a, const SystemLayout& layout,

@@ -547,15 +547,27 @@ int MgpcgSolver::levels() const {
   return most;
 }
 
+namespace {
+
+[[noreturn]] void refuse_system(const std::string& what) {
+  throw InputError(
+      "mgpcg: needs a system on the cells or faces of a MAC grid (a regular lattice to "
+      "coarsen); " + what + "; use mic0, cholmod, iccg or cg for it");
+}
+
+}  // namespace
+
+void MgpcgSolver::require_grid(const Grid& grid) const {
+  if (dynamic_cast<const MacGrid*>(&grid) == nullptr)
+    refuse_system("a '" + std::string(grid.type_name()) + "' grid has no regular lattice");
+}
+
 void MgpcgSolver::build(const SparseMatrix& a, const SystemLayout& layout) {
   const auto* mac = dynamic_cast<const MacGrid*>(layout.grid);
   if (mac == nullptr || (layout.location != UnknownLocation::kCells &&
                          layout.location != UnknownLocation::kFaces))
-    throw InputError(
-        "mgpcg: needs a system on the cells or faces of a MAC grid (a regular lattice to "
-        "coarsen); this one has " +
-        std::string(layout.grid == nullptr ? "no grid layout" : "no regular lattice") +
-        "; use mic0, cholmod, iccg or cg for it");
+    refuse_system(std::string("this one has ") +
+                  (layout.grid == nullptr ? "no grid layout" : "no regular lattice"));
   const bool cells = layout.location == UnknownLocation::kCells;
   const Index nx = mac->nx(), ny = mac->ny();
   const Index n = static_cast<Index>(a.rows());

@@ -72,6 +72,8 @@ class MgpcgSolver final : public LinearSolver {
   explicit MgpcgSolver(const LinearSolverConfig& config, MgpcgParams params = {});
   ~MgpcgSolver() override;
   std::string_view name() const override { return "mgpcg"; }
+  // Only the MAC grid has the regular lattice the hierarchy coarsens.
+  void require_grid(const Grid& grid) const override;
 
   // Levels of the last hierarchy built (per lattice, the largest), for tests.
   int levels() const;

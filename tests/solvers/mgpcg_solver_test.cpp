@@ -9,7 +9,9 @@
 
 #include "core/error.h"
 #include "grids/mac_grid.h"
+#include "grids/quadtree_grid.h"
 #include "grids/solid_geometry.h"
+#include "solvers/linear_solver_registry.h"
 #include "solvers/mgpcg_solver.h"
 #include "solvers/pressure_projection.h"
 #include "solvers/viscosity.h"
@@ -183,6 +185,25 @@ TEST(MgpcgSolver, ASystemWithoutALatticeIsAnInputErrorNamingTheAlternatives) {
   // With its layout the same system solves, in a hierarchy 8 -> (coarsest) 1 level deep here.
   EXPECT_TRUE(solver.solve(sys.matrix, pressure_layout(grid, solids, sys), b, x).converged);
   EXPECT_EQ(solver.levels(), 1);
+}
+
+// A run asks each solver it will use about the grid before its first frame (apps/simulation.cpp):
+// mgpcg refuses a grid without a regular lattice there, naming the type and the alternatives;
+// a solver that only needs the matrix accepts it.
+TEST(MgpcgSolver, RefusesAGridWithoutARegularLatticeBeforeAnySolve) {
+  const Box2 unit{Vec2(0.0, 0.0), Vec2(1.0, 1.0)};
+  const QuadtreeGrid quadtree(unit, 8, 8);
+  const MgpcgSolver mgpcg(LinearSolverConfig{.name = "mgpcg"});
+  try {
+    mgpcg.require_grid(quadtree);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("a 'quadtree' grid has no regular lattice"), std::string::npos) << what;
+    EXPECT_NE(what.find("use mic0, cholmod, iccg or cg"), std::string::npos) << what;
+  }
+  EXPECT_NO_THROW(mgpcg.require_grid(MacGrid(unit, 8, 8)));
+  EXPECT_NO_THROW(make_linear_solver(LinearSolverConfig{.name = "mic0"})->require_grid(quadtree));
 }
 
 }  // namespace
