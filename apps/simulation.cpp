@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/error.h"
@@ -164,10 +165,12 @@ FrameReport Simulation::advance_frame() {
                                  const char* system, bool& converged_flag) {
       if (r.converged) return;
       converged_flag = false;
-      const std::string msg = where + ": " + system + " solve did not converge (" +
-                              std::to_string(r.iterations) + " iterations, relative residual " +
-                              std::to_string(r.residual) + " > tolerance " +
-                              std::to_string(c.tolerance) + ")";
+      char numbers[96];
+      std::snprintf(numbers, sizeof numbers,
+                    "%d iterations, relative residual %.3g > tolerance %.3g", r.iterations,
+                    r.residual, c.tolerance);
+      const std::string msg = where + ": stage " + system + ": " + system +
+                              " solve did not converge (" + numbers + ")";
       if (c.on_nonconvergence == NonConvergencePolicy::kFail) throw SimulationError(msg);
       report.warnings.push_back(msg);
     };
@@ -177,23 +180,29 @@ FrameReport Simulation::advance_frame() {
   }
   // Once per frame: particles back to the rest density (positions only).
   if (config_.step.density_correction > 0.0) {
+    const std::string after =
+        "frame " + std::to_string(frame_) + ", after substep " + std::to_string(report.substeps);
+    const std::string stage(kStageNames[static_cast<int>(Stage::kDensityCorrection)]);
     Stopwatch clock;
-    const DensityCorrectionStats dc = correct_particle_density(
-        *grid_, solids_,
-        DensityCorrectionParams{.strength = config_.step.density_correction,
-                                .rest_per_cell = static_cast<double>(config_.particles.per_cell),
-                                .min_surface_fraction = config_.step.min_surface_fraction,
-                .surface = config_.step.surface},
-        *density_solver_, state_);
+    DensityCorrectionStats dc;
+    try {
+      dc = correct_particle_density(
+          *grid_, solids_,
+          DensityCorrectionParams{.strength = config_.step.density_correction,
+                                  .rest_per_cell = static_cast<double>(config_.particles.per_cell),
+                                  .min_surface_fraction = config_.step.min_surface_fraction,
+                                  .surface = config_.step.surface},
+          *density_solver_, state_);
+    } catch (const SimulationError& e) {
+      throw SimulationError(after + ": stage " + stage + ": " + e.what());
+    }
     report.stage_ms[static_cast<int>(Stage::kDensityCorrection)] += clock.elapsed_ms();
     clock.restart();
     try {
-      require_finite_on_particles(kStageNames[static_cast<int>(Stage::kDensityCorrection)],
-                                  "particle position", state_.particles.position,
+      require_finite_on_particles(stage, "particle position", state_.particles.position,
                                   state_.particles.position);
     } catch (const SimulationError& e) {
-      throw SimulationError("frame " + std::to_string(frame_) + ", after substep " +
-                            std::to_string(report.substeps) + ": " + e.what());
+      throw SimulationError(after + ": " + e.what());
     }
     report.stage_ms[static_cast<int>(Stage::kFiniteChecks)] += clock.elapsed_ms();
     report.density_correction_iterations = dc.solve.iterations;

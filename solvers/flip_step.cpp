@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
 #include "core/parallel.h"
 #include "core/timer.h"
 #include "solvers/advection_reflection.h"
@@ -55,6 +56,14 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
       require_finite_on_particles(name(stage), field, values, s.particles.position);
     });
   };
+  // A stage whose linear solve fails (a solver's SimulationError) is named in the error.
+  auto in_stage = [&](Stage stage, auto&& work) {
+    try {
+      work();
+    } catch (const SimulationError& e) {
+      throw SimulationError("stage " + std::string(name(stage)) + ": " + e.what());
+    }
+  };
   const double flip_ratio = p.transfer == TransferScheme::kFlip ? p.flip_ratio : 0.0;
   const bool apic = p.transfer == TransferScheme::kApic;
   s.particles.set_affine_enabled(apic);  // C_p exists only under APIC (zero when new)
@@ -99,12 +108,14 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
 
   // face_velocity <- (I - dt nu L)^-1 face_velocity, only for a viscous fluid
   if (p.viscosity > 0.0)
-    stats.viscosity = apply_viscosity(
-        grid, solids, s.liquid_phi, dt,
-        ViscosityParams{.viscosity = p.viscosity, .density = p.density,
-                        .no_slip_walls = std::isinf(p.friction),
-                        .warm_start = p.viscosity_solver.warm_start},
-        solvers.viscosity, s.face_velocity);
+    in_stage(Stage::kViscosity, [&] {
+      stats.viscosity = apply_viscosity(
+          grid, solids, s.liquid_phi, dt,
+          ViscosityParams{.viscosity = p.viscosity, .density = p.density,
+                          .no_slip_walls = std::isinf(p.friction),
+                          .warm_start = p.viscosity_solver.warm_start},
+          solvers.viscosity, s.face_velocity);
+    });
   lap(Stage::kViscosity);
   if (p.viscosity > 0.0) check_faces(Stage::kViscosity, "face_velocity", s.face_velocity);
 
@@ -126,13 +137,15 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
 
   // face_velocity <- divergence-free, the free surface at face_surface_pressure (or 0);
   // cell_pressure, face_valid
-  stats.projection = project_pressure(
-      grid, solids, s.liquid_phi, dt,
-      ProjectionParams{.density = p.density,
-                       .min_surface_fraction = p.min_surface_fraction,
-                       .warm_start = p.pressure_solver.warm_start,
-                       .face_surface_pressure = capillary ? &s.face_surface_pressure : nullptr},
-      solvers.pressure, s.face_velocity, s.cell_pressure, s.face_valid);
+  in_stage(Stage::kPressure, [&] {
+    stats.projection = project_pressure(
+        grid, solids, s.liquid_phi, dt,
+        ProjectionParams{.density = p.density,
+                         .min_surface_fraction = p.min_surface_fraction,
+                         .warm_start = p.pressure_solver.warm_start,
+                         .face_surface_pressure = capillary ? &s.face_surface_pressure : nullptr},
+        solvers.pressure, s.face_velocity, s.cell_pressure, s.face_valid);
+  });
   lap(Stage::kPressure);
   check_cells(Stage::kPressure, "cell_pressure", s.cell_pressure);
   check_faces(Stage::kPressure, "face_velocity", s.face_velocity);

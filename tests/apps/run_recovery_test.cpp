@@ -448,5 +448,34 @@ TEST(NonFiniteCheck, APlantedNanIsCaughtByTheFirstStageThatReadsIt) {
   EXPECT_LE(std::abs(std::stod(m[2]) - x.y()), 2.0 / 32 + 1e-9) << msg;
 }
 
+// A linear solve that fails names its stage too: the solver's own error (cholmod on an
+// overflowing viscosity matrix) and a solve that does not converge under `fail`, whose message
+// prints the tolerance as a number, not as 0.000000.
+TEST(NonFiniteCheck, AFailedLinearSolveNamesFrameSubstepAndStage) {
+  auto failure = [](const std::vector<std::string>& overrides) {
+    Simulation sim(load_scene_config(kDamBreak, overrides));
+    try {
+      sim.advance_frame();
+    } catch (const SimulationError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string cholmod =
+      failure({"domain.resolution=[32,32]", "fluid.viscosity=1e308",
+               "solver.viscosity.linear_solver=cholmod"});
+  EXPECT_TRUE(std::regex_search(cholmod,
+                                std::regex("^frame 1, substep 1: stage viscosity: cholmod: ")))
+      << cholmod;
+  const std::string unconverged =
+      failure({"domain.resolution=[32,32]", "solver.pressure.tolerance=1e-9",
+               "solver.pressure.max_iterations=1", "solver.pressure.on_nonconvergence=fail"});
+  EXPECT_TRUE(std::regex_search(
+      unconverged,
+      std::regex("^frame 1, substep 1: stage pressure: pressure solve did not converge \\(1 "
+                 "iterations, relative residual [0-9.e+-]+ > tolerance 1e-09\\)$")))
+      << unconverged;
+}
+
 }  // namespace
 }  // namespace tide
