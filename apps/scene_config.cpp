@@ -863,7 +863,8 @@ std::vector<KeySpec> build_key_specs() {
                }});
   s.push_back({"method.flip_ratio", "number in [0, 1]", "-",
                "FLIP share of the grid-to-particle update: 0 = PIC, 1 = pure FLIP. Must be 0 "
-               "(or absent) with transfer: pic or apic.",
+               "(or absent) with transfer: pic or apic. A --set of method.transfer to another "
+               "scheme than the file's drops the file's flip_ratio.",
                [](const Field& f, SceneConfig& c, ReadState& st) {
                  c.step.flip_ratio = read_checked(
                      f, [](double v) { return v >= 0.0 && v <= 1.0; }, "a number in [0, 1]");
@@ -1420,6 +1421,20 @@ std::string read_file_text(const std::filesystem::path& file) {
   return text.str();
 }
 
+// method.transfer as the tree spells it, or the default scheme's name when it is absent (any
+// other node as its YAML text, so that a change of it is seen; the reader reports its type).
+std::string transfer_text(const YAML::Node& root) {
+  const SceneConfig defaults;
+  const std::string fallback = kTransferNames[static_cast<std::size_t>(defaults.step.transfer)];
+  if (!root.IsMap()) return fallback;
+  const YAML::Node method = root["method"];  // const: a missing key is undefined, not added
+  if (!method.IsDefined() || !method.IsMap()) return fallback;
+  const YAML::Node transfer = method["transfer"];
+  if (!transfer.IsDefined() || transfer.IsNull()) return fallback;
+  if (transfer.IsScalar()) return transfer.Scalar();
+  return YAML::Dump(transfer);
+}
+
 // Applies "dotted.key=VALUE" to the tree, creating intermediate maps; records the origin
 // (`where`, the text messages name the override by).
 void apply_override(const std::string& text, const std::string& where, YAML::Node& root,
@@ -1499,11 +1514,19 @@ SceneConfig parse_scene_config(const std::string& text, const std::filesystem::p
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);  // an empty file: all defaults
   if (!root.IsMap()) root_field.fail("got " + describe(root), "a map of: " + join(child_keys("")));
 
+  const std::string file_transfer = transfer_text(root);
   for (std::size_t i = 0; i < overrides.size(); ++i) {
     const bool named = i < override_origins.size() && !override_origins[i].empty();
     apply_override(overrides[i], named ? override_origins[i] : "--set " + overrides[i], root,
                    sources);
   }
+  // The file's flip_ratio is a setting of the file's scheme: an override that switches to
+  // another scheme drops it (a FLIP run's scene.yaml, flip_ratio 1, run with --set
+  // method.transfer=pic; or a PIC run's, flip_ratio 0, with =flip, which would otherwise still
+  // be PIC). A flip_ratio given by an override as well is kept, and checked against the scheme.
+  if (sources.override_for("method.transfer") && !sources.override_for("method.flip_ratio") &&
+      transfer_text(root) != file_transfer)
+    root["method"].remove("flip_ratio");
 
   SceneConfig config;
   config.source = file;

@@ -578,6 +578,34 @@ TEST_F(SceneConfigTest, ContradictoryTransferSettings) {
                "contradicts method.transfer: apic");
 }
 
+// The file's flip_ratio belongs to the file's scheme: --set method.transfer to another scheme
+// drops it (a FLIP run's scene.yaml says flip_ratio 1, a PIC run's 0), while one given by an
+// override too is kept and checked, and an override to the same scheme keeps the file's blend.
+TEST_F(SceneConfigTest, AnOverrideToAnotherSchemeDropsTheFilesFlipRatio) {
+  const fs::path blend = write("method: {transfer: flip, flip_ratio: 0.95}\n", "blend.yaml");
+  const SceneConfig pic = load_scene_config(blend, {"method.transfer=pic"});
+  EXPECT_EQ(pic.step.transfer, TransferScheme::kPic);
+  EXPECT_EQ(pic.step.flip_ratio, 0.0);
+  EXPECT_EQ(load_scene_config(blend, {"method.transfer=apic"}).step.transfer,
+            TransferScheme::kApic);
+  EXPECT_EQ(load_scene_config(blend, {"method.transfer=flip"}).step.flip_ratio, 0.95);
+  EXPECT_NE(error_of(blend, {"method.flip_ratio=0.5", "method.transfer=pic"})
+                .find("--set method.flip_ratio=0.5: method.flip_ratio: flip_ratio 0.5 "
+                      "contradicts method.transfer: pic"),
+            std::string::npos);
+  // The resolved scene of a PIC run, rerun as FLIP, is FLIP with the default blend, not PIC.
+  const fs::path resolved = write(
+      resolved_scene_yaml(load_scene_config(write("method: {transfer: pic}\n", "pic.yaml"))),
+      "resolved.yaml");
+  const SceneConfig flip = load_scene_config(resolved, {"method.transfer=flip"});
+  EXPECT_EQ(flip.step.transfer, TransferScheme::kFlip);
+  EXPECT_EQ(flip.step.flip_ratio, StepParams{}.flip_ratio);
+  // A file without method.transfer is the default scheme, FLIP: --set it to flip changes nothing.
+  EXPECT_EQ(load_scene_config(write("method: {flip_ratio: 0.9}\n"), {"method.transfer=flip"})
+                .step.flip_ratio,
+            0.9);
+}
+
 TEST_F(SceneConfigTest, BadShapes) {
   expect_error(
       "fluid_regions:\n  - {box: {min: [0, 0], max: [1, 1]}}\n"
