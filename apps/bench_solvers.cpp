@@ -1,11 +1,13 @@
 #include "apps/bench_solvers.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <ostream>
 #include <random>
 
 #include "apps/scene_config.h"
 #include "apps/simulation.h"
+#include "core/error.h"
 #include "core/parallel.h"
 #include "grids/mac_grid.h"
 #include "solvers/linear_solver_registry.h"
@@ -91,7 +93,12 @@ void bench_system(const std::string& scene, Index n, const BenchSystem& s,
 
 void run_bench_solvers(const BenchSolversOptions& options, std::ostream& out) {
   ThreadLimit limit(options.threads);
-  Simulation dam_break(load_scene_config(options.source_dir + "/configs/dam_break.yaml"));
+  const std::string scene = options.source_dir + "/configs/dam_break.yaml";
+  if (!std::filesystem::exists(scene))
+    throw InputError("--source " + options.source_dir + ": no configs/dam_break.yaml there (run "
+                     "tide bench-solvers from the repository root, or pass --source with the "
+                     "repository's path)");
+  Simulation dam_break(load_scene_config(scene));
   for (int f = 0; f < 30; ++f) dam_break.advance_frame();
   out << "pressure systems, relative tolerance " << options.tolerance << ", zero initial guess; "
       << "times in ms of a repeated solve (first_setup: the first call's setup)\n";

@@ -11,6 +11,9 @@
 #include <map>
 #include <ostream>
 #include <sstream>
+#include <string_view>
+
+#include <unistd.h>
 
 #include "apps/scene_config.h"
 #include "apps/validation/case_run.h"
@@ -25,6 +28,25 @@
 
 namespace tide {
 namespace {
+
+// `program` as std::system's shell would find it: a path (with a '/') that is an executable
+// file, or a name in one of PATH's directories.
+bool executable_found(const std::string& program) {
+  auto executable = [](const std::filesystem::path& p) {
+    return std::filesystem::is_regular_file(p) && access(p.c_str(), X_OK) == 0;
+  };
+  if (program.find('/') != std::string::npos) return executable(program);
+  const char* path = std::getenv("PATH");
+  std::string_view dirs = path ? path : "";
+  while (true) {
+    const std::size_t colon = dirs.find(':');
+    const std::string_view dir = dirs.substr(0, colon);
+    if (executable(std::filesystem::path(dir.empty() ? "." : std::string(dir)) / program))
+      return true;
+    if (colon == std::string_view::npos) return false;
+    dirs.remove_prefix(colon + 1);
+  }
+}
 
 using validation::CaseRun;
 using validation::CaseSettings;
@@ -512,6 +534,12 @@ void run_study(const StudyOptions& options, std::ostream& log) {
       throw InputError("--source " + options.source_dir + ": no " + needed +
                        "/ there (run tide study from the repository root, or pass --source "
                        "with the repository's path)");
+  // So does a --python that is not there: the study would run for minutes, then blame matplotlib.
+  if (!options.python.empty() && !executable_found(options.python))
+    throw InputError("--python " + options.python + ": no such executable" +
+                     (options.python.find('/') == std::string::npos ? " on PATH" : "") +
+                     "; expected a Python 3 with matplotlib (Debian: /usr/bin/python3 from "
+                     "python3-matplotlib), or --python '' to skip the plots");
   std::vector<StudyCase> cases = make_cases(options);  // before the output: a bad source writes nothing
   const std::filesystem::path out = options.out_dir;
   std::filesystem::create_directories(out / "series");

@@ -191,19 +191,39 @@ Headless (no display), e.g. for tests: xvfb-run -a -s "-screen 0 1280x800x24" \
   tide view SCENE.yaml --frames 60 --screenshot shot.png
 )";
 
-int parse_int(std::string_view flag, std::string_view text, int min_value) {
+constexpr const char* kSolversHelp = R"(usage: tide solvers
+
+Lists the registered linear solvers, one a line: the name (the value of
+solver.pressure.linear_solver and solver.viscosity.linear_solver), what it is, and the
+parameters it declares (scene keys solver.*.NAME.PARAMETER) with their defaults. Takes no
+options; tide run --schema gives each parameter's type and range.
+)";
+
+constexpr const char* kGridsHelp = R"(usage: tide grids
+
+Lists the registered grid types, one a line: the name (the value of domain.grid) and what it
+is, including the types that are not implemented yet. Takes no options.
+)";
+
+// An integer >= min_value; a flag that sets a scene key names it in the error, as a --set
+// would ("--frames 0: time.frames: expected an integer >= 1").
+int parse_int(std::string_view flag, std::string_view text, int min_value,
+              std::string_view key = {}) {
   int value = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || value < min_value)
-    throw InputError(std::string(flag) + " " + std::string(text) + ": expected an integer >= " +
-                     std::to_string(min_value));
+    throw InputError(std::string(flag) + " " + std::string(text) + ": " +
+                     (key.empty() ? std::string() : std::string(key) + ": ") +
+                     "expected an integer >= " + std::to_string(min_value));
   return value;
 }
 
 // A comma-separated list of integers >= min_value.
-std::vector<int> parse_int_list(std::string_view flag, const std::string& list, int min_value) {
+std::vector<int> parse_int_list(std::string_view flag, const std::string& list, int min_value,
+                                std::string_view key = {}) {
   std::vector<int> values;
-  for (const std::string& item : split_list(list)) values.push_back(parse_int(flag, item, min_value));
+  for (const std::string& item : split_list(list))
+    values.push_back(parse_int(flag, item, min_value, key));
   return values;
 }
 
@@ -271,10 +291,10 @@ int cmd_run(Args& args) {
       flag_override(a, v, "output.dir=" + yaml_literal(v));
     } else if (a == "--frames") {
       const std::string v = args.take_value(a);
-      flag_override(a, v, "time.frames=" + std::to_string(parse_int(a, v, 1)));
+      flag_override(a, v, "time.frames=" + std::to_string(parse_int(a, v, 1, "time.frames")));
     } else if (a == "--threads") {
       const std::string v = args.take_value(a);
-      flag_override(a, v, "threads=" + std::to_string(parse_int(a, v, 0)));
+      flag_override(a, v, "threads=" + std::to_string(parse_int(a, v, 0, "threads")));
     } else if (a == "--particle-format") {
       changing.push_back(a);
       const std::string v = args.take_value(a);
@@ -417,11 +437,12 @@ int cmd_bench(Args& args) {
       std::cout << kBenchHelp;
       return 0;
     } else if (a == "--threads") {
-      options.threads = parse_int_list(a, args.take_value(a), 1);
+      options.threads = parse_int_list(a, args.take_value(a), 1, "threads");
     } else if (a == "--resolutions") {
       resolutions = parse_int_list(a, args.take_value(a), 1);
     } else if (a == "--frames") {
-      overrides.push_back("time.frames=" + std::to_string(parse_int(a, args.take_value(a), 1)));
+      overrides.push_back("time.frames=" +
+                          std::to_string(parse_int(a, args.take_value(a), 1, "time.frames")));
     } else if (a == "--set") {
       overrides.push_back(args.take_value(a));
     } else if (a == "--json") {
@@ -503,7 +524,8 @@ int cmd_view(Args& args) {
     } else if (a == "--set") {
       options.overrides.push_back(args.take_value(a));
     } else if (a == "--threads") {
-      options.overrides.push_back("threads=" + std::to_string(parse_int(a, args.take_value(a), 0)));
+      options.overrides.push_back("threads=" +
+                                  std::to_string(parse_int(a, args.take_value(a), 0, "threads")));
     } else if (a == "--frames") {
       options.frames = parse_int(a, args.take_value(a), 1);
     } else if (a == "--screenshot") {
@@ -546,9 +568,12 @@ int main(int argc, char** argv) {
   Args args;
   for (int i = 1; i < argc; ++i) args.words.emplace_back(argv[i]);
   try {
-    if (args.done() || args.peek() == "--help" || args.peek() == "-h" || args.peek() == "help") {
+    if (args.done())
+      throw InputError("missing command; expected one of: run, bench, bench-solvers, plot, "
+                       "study, view, solvers, grids (see tide --help)");
+    if (args.peek() == "--help" || args.peek() == "-h" || args.peek() == "help") {
       std::cout << kMainHelp;
-      return args.done() ? 2 : 0;
+      return 0;
     }
     const std::string cmd = args.words[args.next++];
     if (cmd == "run") return cmd_run(args);
@@ -557,6 +582,11 @@ int main(int argc, char** argv) {
     if (cmd == "plot") return cmd_plot(args);
     if (cmd == "study") return cmd_study(args);
     if (cmd == "view") return cmd_view(args);
+    if ((cmd == "solvers" || cmd == "grids") && !args.done() &&
+        (args.peek() == "--help" || args.peek() == "-h") && args.words.size() == 2) {
+      std::cout << (cmd == "solvers" ? kSolversHelp : kGridsHelp);
+      return 0;
+    }
     if ((cmd == "solvers" || cmd == "grids") && !args.done())
       throw InputError("tide " + cmd + ": takes no argument ('" + args.peek() +
                        "'); it lists every " + (cmd == "solvers" ? "linear solver" : "grid type"));

@@ -368,6 +368,19 @@ TEST_F(CliTest, MisspeltFlagGetsTheNearestOne) {
   expect_bad_input(tide({"study", "--quik"}), {"did you mean '--quick'?"});
 }
 
+// Every command answers --help (contract: "tide CMD --help"); without a command tide is told
+// what it is missing, in one message on stderr.
+TEST_F(CliTest, SolversAndGridsHaveHelpAndNoCommandIsOneError) {
+  for (const std::string cmd : {"solvers", "grids"}) {
+    const Result r = tide({cmd, "--help"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "usage: tide " + cmd + "\n")) << r.out;
+  }
+  const Result none = tide({});
+  expect_bad_input(none, {"missing command; expected one of: run, bench", "tide --help"});
+  EXPECT_TRUE(none.out.empty()) << none.out;
+}
+
 TEST_F(CliTest, SolversAndGridsRefuseAnArgument) {
   expect_bad_input(tide({"solvers", "--bogus"}), {"tide solvers: takes no argument ('--bogus')"});
   expect_bad_input(tide({"solvers", "extra"}), {"tide solvers: takes no argument ('extra')"});
@@ -395,7 +408,12 @@ TEST_F(CliTest, SceneWithoutLiquidRunsButWarns) {
 
 TEST_F(CliTest, FramesNotAnIntegerOrZero) {
   expect_bad_input(tide({"run", kDamBreak, "--frames", "abc"}), {"--frames", "abc"});
-  expect_bad_input(tide({"run", kDamBreak, "--frames", "0"}), {"--frames 0", ">= 1"});
+  expect_bad_input(tide({"run", kDamBreak, "--frames", "0"}),
+                   {"--frames 0: time.frames: expected an integer >= 1"});
+  expect_bad_input(tide({"run", kDamBreak, "--threads", "-1"}),
+                   {"--threads -1: threads: expected an integer >= 0"});
+  expect_bad_input(tide({"bench", kDamBreak, "--threads", "1,0"}),
+                   {"--threads 0: threads: expected an integer >= 1"});
 }
 
 TEST_F(CliTest, SetUnknownKey) {
@@ -1076,6 +1094,19 @@ TEST_F(CliTest, StudyDrawsAFrontPerSeedingAndAWrongSourceLeavesAnEarlierStudy) {
                                  "--out", "new_study"}, {}, timeout_s);
   EXPECT_EQ(elsewhere.status, 2) << elsewhere.err;
   EXPECT_FALSE(fs::exists(work_ / "new_study")) << "no empty study directory left behind";
+
+  // A --python that is not there fails at once, not with a matplotlib hint after the runs.
+  for (const std::string& python :
+       {(work_ / "no_python").string(), std::string("no-such-python3")}) {
+    const Result missing = tide({"study", "--quick", "--cases", "resting_pool", "--source",
+                                 TIDE_SOURCE_DIR, "--out", "pool_study", "--python", python},
+                                {}, timeout_s);
+    expect_bad_input(missing, {"--python " + python + ": no such executable"});
+    EXPECT_EQ(read_all(dir / "study.csv"), "earlier\n");
+  }
+  const Result bench = tide({"bench-solvers", "--sizes", "24", "--source",
+                             (work_ / "empty_source").string()});
+  expect_bad_input(bench, {"no configs/dam_break.yaml there", "--source"});
 
   const Result r = tide({"study", "--quick", "--cases", "resting_pool", "--source",
                          TIDE_SOURCE_DIR, "--out", "pool_study", "--python", ""},
