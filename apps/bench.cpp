@@ -1,9 +1,11 @@
 #include "apps/bench.h"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -12,6 +14,7 @@
 
 #include "apps/output_files.h"
 #include "apps/simulation.h"
+#include "core/error.h"
 #include "core/parallel.h"
 #include "core/timer.h"
 
@@ -83,6 +86,32 @@ void warm_up(const SceneConfig& config, int threads) {
   bench_once(warm, threads);
 }
 
+// A JSON number: every digit a double holds (std::to_string printed 9.4e-11 as 0.000000).
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+// A JSON string literal of `text` (a scene path may hold quotes, backslashes, controls).
+std::string json_string(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(c));
+      out += escape;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
 double peak_rss_mib() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -92,6 +121,18 @@ double peak_rss_mib() {
 }  // namespace
 
 void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostream& out) {
+  // Where --json goes must be writable before the runs, not found unwritable after them.
+  if (options.json) {
+    const std::filesystem::path dir = options.json->parent_path();
+    std::error_code ec;
+    if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+    if (ec || (!dir.empty() && !std::filesystem::is_directory(dir)) ||
+        access(dir.empty() ? "." : dir.c_str(), W_OK) != 0)
+      throw InputError("--json " + options.json->string() + ": cannot write in " +
+                       (dir.empty() ? std::string(".") : dir.string()) +
+                       (ec ? " (" + ec.message() + ")" : std::string()) +
+                       "; expected a file in a writable directory");
+  }
   std::vector<BenchRun> runs;
   warm_up(config, options.threads.front());
   for (int t : options.threads) runs.push_back(bench_once(config, t));
@@ -170,27 +211,28 @@ void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostr
   out << line;
 
   if (options.json) {
-    std::string j = "{\n  \"scene\": \"" + config.source.string() + "\",\n  \"frames\": " +
-                    std::to_string(base.frames) + ",\n  \"particles\": " +
-                    std::to_string(base.particles) + ",\n  \"peak_rss_mib\": " +
-                    std::to_string(peak_rss_mib()) + ",\n  \"bytes_per_particle\": " +
-                    std::to_string(base.bytes_per_particle) + ",\n  \"runs\": [\n";
+    std::string j = "{\n  \"scene\": " + json_string(config.source.string()) +
+                    ",\n  \"frames\": " + std::to_string(base.frames) +
+                    ",\n  \"particles\": " + std::to_string(base.particles) +
+                    ",\n  \"peak_rss_mib\": " + json_number(peak_rss_mib()) +
+                    ",\n  \"bytes_per_particle\": " + json_number(base.bytes_per_particle) +
+                    ",\n  \"runs\": [\n";
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const BenchRun& r = runs[i];
       j += "    {\"threads\": " + std::to_string(r.threads) + ", \"substeps\": " +
-           std::to_string(r.substeps) + ", \"wall_ms\": " + std::to_string(r.wall_ms) +
+           std::to_string(r.substeps) + ", \"wall_ms\": " + json_number(r.wall_ms) +
            ", \"stage_ms\": {";
       for (int k = 0; k < static_cast<int>(Stage::kCount); ++k)
-        j += std::string(k ? ", " : "") + "\"" + std::string(kStageNames[k]) +
-             "\": " + std::to_string(r.stage_ms[k]);
+        j += std::string(k ? ", " : "") + json_string(kStageNames[k]) + ": " +
+             json_number(r.stage_ms[k]);
       j += "}";
       for (const auto& [system, totals] :
            {std::pair{"pressure", &r.pressure}, std::pair{"viscosity", &r.viscosity}})
         j += std::string(", \"") + system + "_solver\": {\"iterations\": " +
              std::to_string(totals->iterations) + ", \"max_residual\": " +
-             std::to_string(totals->residual) + ", \"setup_ms\": " +
-             std::to_string(totals->setup_ms) + ", \"solve_ms\": " +
-             std::to_string(totals->solve_ms) + "}";
+             json_number(totals->residual) + ", \"setup_ms\": " +
+             json_number(totals->setup_ms) + ", \"solve_ms\": " +
+             json_number(totals->solve_ms) + "}";
       j += i + 1 < runs.size() ? "},\n" : "}\n";
     }
     j += "  ]\n}\n";

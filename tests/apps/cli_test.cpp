@@ -695,6 +695,30 @@ TEST_F(CliTest, BenchPrintsEveryStageAndWritesJson) {
   EXPECT_TRUE(std::regex_search(r.out, std::regex("\nsources +0\\.0000 +- +0\\.0000 +-\n"))) << r.out;
 }
 
+// The JSON holds a scene path with a quote as a valid string and small numbers with their
+// digits (std::to_string wrote a 1e-10 residual as 0.000000); a --json that cannot be written
+// fails before the runs.
+TEST_F(CliTest, BenchJsonEscapesThePathKeepsSmallNumbersAndChecksItsFileFirst) {
+  const fs::path dir = work_ / "q\"d";
+  fs::create_directories(dir);
+  fs::copy_file(kDamBreak, dir / "scene.yaml");
+  const fs::path json = work_ / "bench.json";
+  const Result r = tide({"bench", (dir / "scene.yaml").string(), "--threads", "1", "--frames",
+                         "1", "--set", kSmall, "--set", "solver.pressure.tolerance=1e-10",
+                         "--json", json.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = read_all(json);
+  EXPECT_TRUE(contains(text, "\"scene\": \"" + work_.string() + "/q\\\"d/scene.yaml\",")) << text;
+  EXPECT_TRUE(std::regex_search(
+      text, std::regex("\"pressure_solver\": \\{\"iterations\": [0-9]+, \"max_residual\": "
+                       "[1-9][.0-9]*e-1[0-9],")))
+      << text;
+  const Result bad = tide({"bench", kDamBreak, "--threads", "1", "--frames", "1", "--set", kSmall,
+                           "--json", "/proc/no_such/bench.json"});
+  expect_bad_input(bad, {"--json /proc/no_such/bench.json: cannot write in /proc/no_such"});
+  EXPECT_TRUE(bad.out.empty()) << "no run before the check:\n" << bad.out;
+}
+
 
 // ---------------------------------------------------------------------------------------------
 // Pictures: rendered frames, video, plots
