@@ -1,6 +1,7 @@
 #include "apps/name_suggestion.h"
 
 #include <algorithm>
+#include <cctype>
 
 namespace tide {
 
@@ -21,10 +22,19 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string closest_name(std::string_view name, const std::vector<std::string>& valid) {
-  std::size_t best = 3;
+  // Letter case is not a typo: FLIP is nearer to flip than any misspelling is.
+  auto lower = [](std::string_view text) {
+    std::string out(text);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+  };
+  const std::string typed = lower(name);
+  // In half edits: a name that differs in case only is half an edit away, nearer than any typo.
+  std::size_t best = 2 * 3;
   std::string suggestion;
   for (const std::string& v : valid) {
-    const std::size_t d = edit_distance(name, v);
+    std::size_t d = 2 * edit_distance(typed, lower(v));
+    if (d == 0 && v != name) d = 1;
     if (d < best) {
       best = d;
       suggestion = v;

@@ -13,7 +13,8 @@ namespace tide {
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 // The name of `valid` nearest to `name` if it is within edit distance 2 (the first of equals),
-// else "".
+// else "". Letter case is ignored in the distance, and a name that differs in case only is
+// nearer than any with a typo.
 std::string closest_name(std::string_view name, const std::vector<std::string>& valid);
 
 }  // namespace tide

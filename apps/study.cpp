@@ -15,6 +15,7 @@
 
 #include <unistd.h>
 
+#include "apps/name_suggestion.h"
 #include "apps/scene_config.h"
 #include "apps/validation/case_run.h"
 #include "apps/validation/martin_moyce.h"
@@ -519,7 +520,10 @@ void run_study(const StudyOptions& options, std::ostream& log) {
     if (std::find(known.begin(), known.end(), c) == known.end()) {
       std::string list;
       for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw InputError("--cases: unknown case '" + c + "' (expected some of: " + list + ")");
+      const std::string near = closest_name(c, known);
+      throw InputError("--cases: unknown case '" + c + "'" +
+                       (near.empty() ? std::string() : "; did you mean '" + near + "'?") +
+                       " (expected some of: " + list + ")");
     }
   auto wanted = [&](const std::string& name) {
     if (options.cases.empty()) return true;

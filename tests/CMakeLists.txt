@@ -64,6 +64,7 @@ tide_test_executable(tide_apps_tests
   apps/bad_scene_table_test.cpp
   apps/study_test.cpp
   apps/line_chart_test.cpp
+  apps/name_suggestion_test.cpp
   apps/stats_plot_test.cpp
 )
 tide_test_executable(tide_scene_tests
