@@ -21,6 +21,7 @@ add_library(tide_app
   frame_render.cpp
   particle_colouring.cpp
   video.cpp
+  find_program.cpp
   line_chart.cpp
   stats_plot.cpp
   fluid_edits.cpp

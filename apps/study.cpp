@@ -11,10 +11,8 @@
 #include <map>
 #include <ostream>
 #include <sstream>
-#include <string_view>
 
-#include <unistd.h>
-
+#include "apps/find_program.h"
 #include "apps/name_suggestion.h"
 #include "apps/scene_config.h"
 #include "apps/validation/case_run.h"
@@ -29,25 +27,6 @@
 
 namespace tide {
 namespace {
-
-// `program` as std::system's shell would find it: a path (with a '/') that is an executable
-// file, or a name in one of PATH's directories.
-bool executable_found(const std::string& program) {
-  auto executable = [](const std::filesystem::path& p) {
-    return std::filesystem::is_regular_file(p) && access(p.c_str(), X_OK) == 0;
-  };
-  if (program.find('/') != std::string::npos) return executable(program);
-  const char* path = std::getenv("PATH");
-  std::string_view dirs = path ? path : "";
-  while (true) {
-    const std::size_t colon = dirs.find(':');
-    const std::string_view dir = dirs.substr(0, colon);
-    if (executable(std::filesystem::path(dir.empty() ? "." : std::string(dir)) / program))
-      return true;
-    if (colon == std::string_view::npos) return false;
-    dirs.remove_prefix(colon + 1);
-  }
-}
 
 using validation::CaseRun;
 using validation::CaseSettings;
@@ -539,7 +518,7 @@ void run_study(const StudyOptions& options, std::ostream& log) {
                        "/ there (run tide study from the repository root, or pass --source "
                        "with the repository's path)");
   // So does a --python that is not there: the study would run for minutes, then blame matplotlib.
-  if (!options.python.empty() && !executable_found(options.python))
+  if (!options.python.empty() && !find_program(options.python))
     throw InputError("--python " + options.python + ": no such executable" +
                      (options.python.find('/') == std::string::npos ? " on PATH" : "") +
                      "; expected a Python 3 with matplotlib (Debian: /usr/bin/python3 from "

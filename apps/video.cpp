@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "apps/find_program.h"
 #include "core/error.h"
 
 extern char** environ;
@@ -24,21 +25,6 @@ VideoFormat video_format(const fs::path& file, std::string_view option) {
   if (ext == ".gif") return VideoFormat::kGif;
   throw InputError(std::string(option) + " " + file.string() +
                    ": expected a file name ending in .mp4 or .gif");
-}
-
-std::optional<fs::path> find_on_path(std::string_view program) {
-  const char* path = std::getenv("PATH");
-  if (!path) return std::nullopt;
-  const std::string dirs = path;
-  std::size_t start = 0;
-  while (start <= dirs.size()) {
-    const std::size_t colon = std::min(dirs.find(':', start), dirs.size());
-    const fs::path dir = colon > start ? fs::path(dirs.substr(start, colon - start)) : fs::path(".");
-    const fs::path candidate = dir / program;
-    if (::access(candidate.c_str(), X_OK) == 0 && fs::is_regular_file(candidate)) return candidate;
-    start = colon + 1;
-  }
-  return std::nullopt;
 }
 
 namespace {
@@ -66,7 +52,7 @@ std::string format_fps(double fps) {
 bool assemble_video(const std::vector<fs::path>& frames, double fps, const fs::path& file,
                     std::ostream& log) {
   const VideoFormat format = video_format(file, "--video");
-  const std::optional<fs::path> ffmpeg = find_on_path("ffmpeg");
+  const std::optional<fs::path> ffmpeg = find_program("ffmpeg");
   const fs::path first = frames.empty() ? fs::path("DIR/frames/00000.png") : frames.front();
   if (!ffmpeg) {
     log << "tide: --video: ffmpeg is not installed (not found on PATH), so no " << file.string()

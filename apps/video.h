@@ -15,9 +15,6 @@ enum class VideoFormat { kMp4, kGif };
 // The format named by the file's extension; throws InputError naming `option` otherwise.
 VideoFormat video_format(const std::filesystem::path& file, std::string_view option);
 
-// The first executable `program` in the directories of $PATH.
-std::optional<std::filesystem::path> find_on_path(std::string_view program);
-
 // Encodes `frames` (PNG files, in order) at `fps` frames per second into `file` (mp4: H.264,
 // yuv420p; gif: one palette for the whole clip, at most 30 fps), written to a temporary name and
 // renamed. Returns false, having told `log` how to get ffmpeg and the command to run by hand,

@@ -65,6 +65,7 @@ tide_test_executable(tide_apps_tests
   apps/study_test.cpp
   apps/line_chart_test.cpp
   apps/name_suggestion_test.cpp
+  apps/find_program_test.cpp
   apps/stats_plot_test.cpp
 )
 tide_test_executable(tide_scene_tests

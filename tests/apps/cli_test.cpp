@@ -16,6 +16,7 @@
 #include "apps/line_chart.h"
 #include "apps/png_file.h"
 #include "apps/text_util.h"
+#include "apps/find_program.h"
 #include "apps/video.h"
 #include <sys/wait.h>
 #include <unistd.h>
@@ -792,7 +793,7 @@ TEST_F(CliTest, VideoWithoutFfmpegStillSucceedsAndSaysHowToGetIt) {
 }
 
 TEST_F(CliTest, VideoMp4AndGifWithFfmpeg) {
-  if (!tide::find_on_path("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed (apt-get install ffmpeg)";
+  if (!tide::find_program("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed (apt-get install ffmpeg)";
   for (const std::string name : {"clip.mp4", "clip.gif"}) {
     const fs::path out = work_ / ("video_" + name);
     const Result r = tide({"run", kDamBreak, "--frames", "3", "--out", out.string(), "--set", kSmall,
@@ -989,7 +990,7 @@ TEST_F(CliTest, ViewerUnderXvfbShowsFluidThatMoves) {
 #if !TIDE_HAVE_VIEWER
   GTEST_SKIP() << "this build has no viewer (CMake did not find libglfw3-dev / libimgui-dev)";
 #endif
-  if (!tide::find_on_path("xvfb-run"))
+  if (!tide::find_program("xvfb-run"))
     GTEST_SKIP() << "xvfb-run not found: install Debian's xvfb package (apt-get install xvfb "
                     "xauth) to run the viewer under a virtual X server";
   std::vector<std::string> xvfb{"xvfb-run", "-a", "-s", "-screen 0 800x600x24"};
