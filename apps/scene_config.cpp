@@ -1164,11 +1164,13 @@ std::vector<KeySpec> build_key_specs() {
                [](const SceneConfig& c) {
                  return kRenderNames[c.output.render == RenderFormat::kNone ? 0 : 1];
                }});
-  s.push_back({"output.render_width", "integer in [64, 8192]", "px",
+  // At least 256 px: the colour bar's column takes about 80 px, and the time label about 130
+  // px of the domain's width; below that they overlapped the picture (a new-user trial).
+  s.push_back({"output.render_width", "integer in [256, 8192]", "px",
                "Width of rendered pictures; the height follows the domain's aspect ratio.",
                [](const Field& f, SceneConfig& c, ReadState&) {
                  c.output.render_width = static_cast<int>(
-                     read_integer(f, 64, 8192, "an integer in [64, 8192] (pixels)"));
+                     read_integer(f, 256, 8192, "an integer in [256, 8192] (pixels)"));
                },
                [](const SceneConfig& c) { return std::to_string(c.output.render_width); }});
   s.push_back({"output.render_field", "one of: " + join(kColourFieldNames), "-",

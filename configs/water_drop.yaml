@@ -1,7 +1,7 @@
 # The seed's "Water Drop": a disc of water falls into a resting layer.
 # 2 m x 2 m, 200 x 200 cells, 480 frames at 60 fps, density 1, inviscid (seed Table 1).
-# A 0.25 m deep layer and a disc of radius 0.2 m at 4 particles per cell: about 25,030
-# particles (seed: 25,073).
+# A 0.25 m deep layer and a disc of radius 0.2 m at 4 particles per cell: 25,024 particles
+# (seed: 25,073).
 domain:
   size: [2.0, 2.0]
   resolution: [200, 200]

@@ -771,7 +771,7 @@ TEST_F(CliTest, RenderBadValuesExitTwoNamingTheKey) {
   expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--set", "output.render=jpg"}),
                    {"--set output.render=jpg: output.render", "png"});
   expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--set", "output.render_width=10"}),
-                   {"output.render_width", "[64, 8192]"});
+                   {"output.render_width", "[256, 8192]"});
   expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--set", "output.render_field=heat"}),
                    {"output.render_field", "vorticity"});
   expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--video", "clip.avi"}),
@@ -781,7 +781,7 @@ TEST_F(CliTest, RenderBadValuesExitTwoNamingTheKey) {
 TEST_F(CliTest, VideoWithoutFfmpegStillSucceedsAndSaysHowToGetIt) {
   const fs::path out = work_ / "noffmpeg";
   const Result r = tide({"run", kDamBreak, "--frames", "1", "--out", out.string(), "--set", kSmall,
-                         "--set", "output.render_width=200", "--particle-format", "none",
+                         "--set", "output.render_width=256", "--particle-format", "none",
                          "--video", (work_ / "clip.mp4").string(), "--quiet"},
                         {"env", "PATH=/nonexistent"});
   EXPECT_EQ(r.status, 0) << r.err;
@@ -797,7 +797,7 @@ TEST_F(CliTest, VideoMp4AndGifWithFfmpeg) {
   for (const std::string name : {"clip.mp4", "clip.gif"}) {
     const fs::path out = work_ / ("video_" + name);
     const Result r = tide({"run", kDamBreak, "--frames", "3", "--out", out.string(), "--set", kSmall,
-                           "--set", "output.every=2", "--set", "output.render_width=201",
+                           "--set", "output.every=2", "--set", "output.render_width=257",
                            "--particle-format", "none", "--video", (work_ / name).string()});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(contains(r.err, "video: ")) << r.err;
