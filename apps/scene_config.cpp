@@ -1460,6 +1460,13 @@ void apply_override(const std::string& text, const std::string& where, YAML::Nod
   for (const std::string& part : parts) {
     const std::vector<std::string> valid = child_keys(path);
     const std::string next = path.empty() ? part : path + "." + part;
+    // fluid_regions[0].box: a list's element cannot be overridden alone, only the whole list.
+    if (const std::size_t bracket = part.find('['); bracket != std::string::npos && bracket > 0) {
+      const std::string list = (path.empty() ? "" : path + ".") + part.substr(0, bracket);
+      if (find_spec(list))
+        throw InputError(where + ": " + key + ": an override sets a whole key, not one element " +
+                         "of a list; expected " + list + "=[...] with every element");
+    }
     if (part.empty() || (!find_spec(next) && !is_section(next))) {
       throw InputError(where + ": " + (key.empty() ? "(empty key)" : key) + ": " +
                        (part.empty() ? "malformed key; expected KEY=VALUE with a dotted key path"

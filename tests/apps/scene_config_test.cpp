@@ -683,6 +683,11 @@ TEST_F(SceneConfigTest, FluidRegionOutsideTheDomain) {
 
 TEST_F(SceneConfigTest, BadOverrides) {
   const fs::path file = write("fluid: {viscosity: 0.1}\n");
+  // One element of a list cannot be set: the message says to give the whole list.
+  EXPECT_EQ(error_of(file, {"fluid_regions[0].box.max=[0.3,0.3]"}),
+            "--set fluid_regions[0].box.max=[0.3,0.3]: fluid_regions[0].box.max: an override sets "
+            "a whole key, not one element of a list; expected fluid_regions=[...] with every "
+            "element");
   std::string message = error_of(file, {"fluid.viscosity"});
   EXPECT_EQ(message.rfind("--set fluid.viscosity: malformed override; expected KEY=VALUE", 0), 0u)
       << message;
