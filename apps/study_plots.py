@@ -174,9 +174,14 @@ def pareto_panel(ax, case, rows, label_points, info):
                                 ha="left" if dx > 0 else "right")
                     break
     errors = [floor_error(r["error"]) for r in rows]
-    if errors and max(errors) < 10 * min(errors):  # within a decade: label the minor ticks too
-        ax.yaxis.set_minor_formatter(ticker.FormatStrFormatter("%.3g"))
-        ax.tick_params(axis="y", which="minor", labelsize=6)
+    if errors and max(errors) < 10 * min(errors):
+        # Within a decade a log axis has one power of ten at most, and its minor ticks stop at
+        # the next (0.063-0.16 showed 0.07, 0.08, 0.09 and nothing above 0.1): evenly spaced
+        # round values instead, labelled.
+        ax.yaxis.set_major_locator(ticker.MaxNLocator(nbins=6))
+        ax.yaxis.set_major_formatter(ticker.FormatStrFormatter("%.3g"))
+        ax.yaxis.set_minor_formatter(ticker.NullFormatter())
+        ax.tick_params(axis="y", which="major", labelsize=7)
     ax.set_xlabel("wall seconds")
     ax.set_ylabel(wrapped(error_label(info), 45), fontsize=7)
     ax.set_title(case, fontsize=9)
