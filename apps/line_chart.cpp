@@ -260,8 +260,12 @@ void draw_line_chart(Image& image, const PixelRect& panel, const LineChart& char
     fill_rect(image, {area.x0 - 2 * s, y - 0.5 * s, area.x0, y + 0.5 * s}, kInkColour);
     const std::string label = chart.log_y ? tick_label(std::pow(10.0, v), std::pow(10.0, v))
                                           : tick_label(v, layout.y_step);
+    // Centred on its tick, except that the lowest ends above the x labels' row (at y1 + 3 s):
+    // centred on the corner it ran into the first x label ("1e-07" and "0" read "1e-070").
+    const double top =
+        std::min(y - 0.5 * kGlyphCapHeight * s, area.y1 + 2.0 * s - kGlyphCapHeight * s);
     draw_text(image, static_cast<int>(area.x0 - 3 * s - text_width(label, s)),
-              static_cast<int>(std::lround(y - 0.5 * kGlyphCapHeight * s)), label, kInkColour, s);
+              static_cast<int>(std::lround(top)), label, kInkColour, s);
   }
   stroke_rect(image, {area.x0 - 1, area.y0 - 1, area.x1 + 1, area.y1 + 1}, 1.0, kInkColour);
 
