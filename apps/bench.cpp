@@ -3,6 +3,8 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -86,15 +88,17 @@ void warm_up(const SceneConfig& config, int threads) {
   bench_once(warm, threads);
 }
 
-// A JSON number: every digit a double holds (std::to_string printed 9.4e-11 as 0.000000).
+// A JSON number: the shortest text that reads back as the same double (std::to_string printed
+// 9.4e-11 as 0.000000).
 std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
+  std::array<char, 32> text{};
+  const auto end = std::to_chars(text.data(), text.data() + text.size(), v).ptr;
+  return std::string(text.data(), end);
 }
 
-// A JSON string literal of `text` (a scene path may hold quotes, backslashes, controls).
+// A JSON string literal of `text` (a scene path may hold quotes, backslashes, controls; its
+// other bytes are copied, so a path that is not UTF-8 stays so).
 std::string json_string(std::string_view text) {
   std::string out = "\"";
   for (const char c : text) {
@@ -123,12 +127,15 @@ double peak_rss_mib() {
 void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostream& out) {
   // Where --json goes must be writable before the runs, not found unwritable after them.
   if (options.json) {
-    const std::filesystem::path dir = options.json->parent_path();
+    const std::filesystem::path& file = *options.json;
     std::error_code ec;
+    if (!file.has_filename() || std::filesystem::is_directory(file, ec))
+      throw InputError("--json " + file.string() + ": a directory; expected a file name");
+    const std::filesystem::path dir = file.parent_path();
     if (!dir.empty()) std::filesystem::create_directories(dir, ec);
-    if (ec || (!dir.empty() && !std::filesystem::is_directory(dir)) ||
-        access(dir.empty() ? "." : dir.c_str(), W_OK) != 0)
-      throw InputError("--json " + options.json->string() + ": cannot write in " +
+    if (ec || (!dir.empty() && !std::filesystem::is_directory(dir, ec)) ||
+        ::access(dir.empty() ? "." : dir.c_str(), W_OK) != 0)
+      throw InputError("--json " + file.string() + ": cannot write in " +
                        (dir.empty() ? std::string(".") : dir.string()) +
                        (ec ? " (" + ec.message() + ")" : std::string()) +
                        "; expected a file in a writable directory");

@@ -8,7 +8,8 @@
 namespace tide {
 
 // `program` itself when it holds a '/' and is an executable file; otherwise the first
-// executable `program` in the directories of $PATH (an empty entry is the working directory).
+// executable `program` in the directories of $PATH (an empty entry is the working directory;
+// without PATH, the system's default path, confstr(_CS_PATH)).
 std::optional<std::filesystem::path> find_program(std::string_view program);
 
 }  // namespace tide

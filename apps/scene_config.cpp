@@ -1164,13 +1164,13 @@ std::vector<KeySpec> build_key_specs() {
                [](const SceneConfig& c) {
                  return kRenderNames[c.output.render == RenderFormat::kNone ? 0 : 1];
                }});
-  // At least 256 px: the colour bar's column takes about 80 px, and the time label about 130
+  // At least 240 px: the colour bar's column takes about 80 px, and the time label about 130
   // px of the domain's width; below that they overlapped the picture (a new-user trial).
-  s.push_back({"output.render_width", "integer in [256, 8192]", "px",
+  s.push_back({"output.render_width", "integer in [240, 8192]", "px",
                "Width of rendered pictures; the height follows the domain's aspect ratio.",
                [](const Field& f, SceneConfig& c, ReadState&) {
                  c.output.render_width = static_cast<int>(
-                     read_integer(f, 256, 8192, "an integer in [256, 8192] (pixels)"));
+                     read_integer(f, 240, 8192, "an integer in [240, 8192] (pixels)"));
                },
                [](const SceneConfig& c) { return std::to_string(c.output.render_width); }});
   s.push_back({"output.render_field", "one of: " + join(kColourFieldNames), "-",
@@ -1460,12 +1460,17 @@ void apply_override(const std::string& text, const std::string& where, YAML::Nod
   for (const std::string& part : parts) {
     const std::vector<std::string> valid = child_keys(path);
     const std::string next = path.empty() ? part : path + "." + part;
-    // fluid_regions[0].box: a list's element cannot be overridden alone, only the whole list.
+    // fluid_regions[0].box: an element of a key's value cannot be overridden alone, only the
+    // whole value; a section has no elements at all.
     if (const std::size_t bracket = part.find('['); bracket != std::string::npos && bracket > 0) {
-      const std::string list = (path.empty() ? "" : path + ".") + part.substr(0, bracket);
-      if (find_spec(list))
+      const std::string base = (path.empty() ? "" : path + ".") + part.substr(0, bracket);
+      if (find_spec(base))
         throw InputError(where + ": " + key + ": an override sets a whole key, not one element " +
-                         "of a list; expected " + list + "=[...] with every element");
+                         "of its value; expected " + base + "=VALUE with the whole value" +
+                         (find_spec(base)->type.rfind("list", 0) == 0 ? " (every element)" : ""));
+      if (is_section(base))
+        throw InputError(where + ": " + key + ": " + base + " is a section, not a list; " +
+                         "expected " + base + ".KEY=VALUE");
     }
     if (part.empty() || (!find_spec(next) && !is_section(next))) {
       throw InputError(where + ": " + (key.empty() ? "(empty key)" : key) + ": " +

@@ -19,6 +19,17 @@
 
 namespace tide {
 
+namespace {
+
+// A number in an error message, to three digits ("1e-09", not std::to_string's "0.000000").
+std::string format_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+}  // namespace
+
 Simulation::Simulation(const SceneConfig& config) : config_(config) {
   grid_ = make_grid(config_.grid);
   // Touch the grid once so a grid type that cannot simulate yet fails here, before any work.
@@ -67,9 +78,19 @@ void Simulation::make_solvers() {
 }
 
 void Simulation::set_parameters(const StepParams& step, const TimeParams& time) {
+  // Refused settings (a solver this grid cannot use) leave the simulation as it was.
+  const StepParams old_step = config_.step;
+  const TimeParams old_time = config_.time;
   config_.step = step;
   config_.time = time;
-  make_solvers();
+  try {
+    make_solvers();
+  } catch (...) {
+    config_.step = old_step;
+    config_.time = old_time;
+    make_solvers();
+    throw;
+  }
 }
 
 FrameReport Simulation::advance_frame() {
@@ -95,7 +116,7 @@ FrameReport Simulation::advance_frame() {
     if (report.substeps >= config_.time.max_substeps)
       throw SimulationError("frame " + std::to_string(frame_) + ", substep " +
                             std::to_string(report.substeps + 1) +
-                            ", stage time step: more than time.max_substeps = " +
+                            ": stage time step: more than time.max_substeps = " +
                             std::to_string(config_.time.max_substeps) +
                             " substeps in the frame (raise time.max_substeps or time.cfl)");
     // A moving solid sets the pace too: it should not cross more than cfl cells per substep,
@@ -157,20 +178,19 @@ FrameReport Simulation::advance_frame() {
 
     // Checks after the step, naming the first stage whose output is wrong.
     if (!std::isfinite(ps.residual) || !std::isfinite(step.projection.divergence_max))
-      throw SimulationError(where + ", stage pressure: non-finite pressure solve (residual " +
-                            std::to_string(ps.residual) + ")");
+      throw SimulationError(where + ": stage pressure: non-finite pressure solve (residual " +
+                            format_number(ps.residual) + ", largest divergence " +
+                            format_number(step.projection.divergence_max) + ")");
     if (!std::isfinite(step.viscosity.residual))
-      throw SimulationError(where + ", stage viscosity: non-finite viscosity solve");
+      throw SimulationError(where + ": stage viscosity: non-finite viscosity solve");
     auto check_convergence = [&](const SolveReport& r, const LinearSolverConfig& c,
                                  const char* system, bool& converged_flag) {
       if (r.converged) return;
       converged_flag = false;
-      char numbers[96];
-      std::snprintf(numbers, sizeof numbers,
-                    "%d iterations, relative residual %.3g > tolerance %.3g", r.iterations,
-                    r.residual, c.tolerance);
       const std::string msg = where + ": stage " + system + ": " + system +
-                              " solve did not converge (" + numbers + ")";
+                              " solve did not converge (" + std::to_string(r.iterations) +
+                              " iterations, relative residual " + format_number(r.residual) +
+                              " > tolerance " + format_number(c.tolerance) + ")";
       if (c.on_nonconvergence == NonConvergencePolicy::kFail) throw SimulationError(msg);
       report.warnings.push_back(msg);
     };

@@ -12,7 +12,6 @@
 #include <ostream>
 #include <sstream>
 
-#include "apps/find_program.h"
 #include "apps/name_suggestion.h"
 #include "apps/scene_config.h"
 #include "apps/validation/case_run.h"
@@ -517,12 +516,6 @@ void run_study(const StudyOptions& options, std::ostream& log) {
       throw InputError("--source " + options.source_dir + ": no " + needed +
                        "/ there (run tide study from the repository root, or pass --source "
                        "with the repository's path)");
-  // So does a --python that is not there: the study would run for minutes, then blame matplotlib.
-  if (!options.python.empty() && !find_program(options.python))
-    throw InputError("--python " + options.python + ": no such executable" +
-                     (options.python.find('/') == std::string::npos ? " on PATH" : "") +
-                     "; expected a Python 3 with matplotlib (Debian: /usr/bin/python3 from "
-                     "python3-matplotlib), or --python '' to skip the plots");
   std::vector<StudyCase> cases = make_cases(options);  // before the output: a bad source writes nothing
   const std::filesystem::path out = options.out_dir;
   std::filesystem::create_directories(out / "series");

@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <iosfwd>
-#include <optional>
 #include <string_view>
 #include <vector>
 

@@ -256,6 +256,9 @@ void Viewer::apply_parameters() {
     sim_->set_parameters(config_.step, config_.time);
   } catch (const std::exception& e) {
     message_ = e.what();
+    // The simulation kept its settings: the panel shows those again.
+    config_.step = sim_->config().step;
+    config_.time = sim_->config().time;
   }
 }
 

@@ -18,6 +18,7 @@
 
 #include "apps/bench.h"
 #include "apps/bench_solvers.h"
+#include "apps/find_program.h"
 #include "apps/name_suggestion.h"
 #include "apps/png_file.h"
 #include "apps/run_scene.h"
@@ -416,7 +417,15 @@ int cmd_study(Args& args) {
     } else if (a == "--source") {
       options.source_dir = args.take_value(a);
     } else if (a == "--python") {
+      // A --python that is not there fails now, not after minutes of runs with a matplotlib
+      // hint. (The default, /usr/bin/python3, may be missing: then the plots are skipped with a
+      // warning and study.csv and study.md are still written.)
       options.python = args.take_value(a);
+      if (!options.python.empty() && !tide::find_program(options.python))
+        throw InputError("--python " + options.python + ": no such executable" +
+                         (options.python.find('/') == std::string::npos ? " on PATH" : "") +
+                         "; expected a Python 3 with matplotlib (Debian: /usr/bin/python3 from "
+                         "python3-matplotlib), or --python '' to skip the plots");
     } else {
       unknown_option("tide study", a, {"--help", "--cases", "--quick", "--out", "--source",
                       "--python"});

@@ -166,7 +166,7 @@ const std::vector<BadScene>& bad_scenes() {
        {"expected a number >= 0 or .inf"}},
       {"every_zero", "output:\n  every: 0\n", 2, 10, "output.every", {"expected an integer >= 1"}},
       {"render_width_small", "output:\n  render_width: 10\n", 2, 17, "output.render_width",
-       {"expected an integer in [64, 8192]"}},
+       {"expected an integer in [240, 8192]"}},
       {"domain_overflows", "domain:\n  origin: [1.0e308, 0]\n  size: [1.0e308, 2]\n", 3, 9,
        "domain.size", {"has no finite positive cell size"}},
       // Shapes: bad in themselves, or outside the domain.

@@ -600,7 +600,7 @@ TEST_F(CliTest, TooManySubstepsExitsThreeNamingFrameSubstepAndStage) {
                          "--set", kSmall, "--set", "time.cfl=0.05", "--set", "time.max_substeps=1",
                          "--quiet"});
   EXPECT_EQ(r.status, 3) << r.err;
-  EXPECT_TRUE(std::regex_search(r.err, std::regex("frame 1, substep 2, stage time step")))
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("frame 1, substep 2: stage time step")))
       << r.err;
   EXPECT_TRUE(contains(r.err, "time.max_substeps = 1")) << r.err;
 }
@@ -718,6 +718,12 @@ TEST_F(CliTest, BenchJsonEscapesThePathKeepsSmallNumbersAndChecksItsFileFirst) {
                            "--json", "/proc/no_such/bench.json"});
   expect_bad_input(bad, {"--json /proc/no_such/bench.json: cannot write in /proc/no_such"});
   EXPECT_TRUE(bad.out.empty()) << "no run before the check:\n" << bad.out;
+  for (const fs::path& directory : {work_, work_ / "new" / "dir" / ""}) {
+    const Result r_dir = tide({"bench", kDamBreak, "--threads", "1", "--frames", "1", "--set",
+                               kSmall, "--json", directory.string()});
+    expect_bad_input(r_dir, {"--json " + directory.string() + ": a directory; expected a file"});
+  }
+  EXPECT_FALSE(fs::exists(work_ / "new")) << "a refused --json makes no directory";
 }
 
 
@@ -771,7 +777,7 @@ TEST_F(CliTest, RenderBadValuesExitTwoNamingTheKey) {
   expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--set", "output.render=jpg"}),
                    {"--set output.render=jpg: output.render", "png"});
   expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--set", "output.render_width=10"}),
-                   {"output.render_width", "[256, 8192]"});
+                   {"output.render_width", "[240, 8192]"});
   expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--set", "output.render_field=heat"}),
                    {"output.render_field", "vorticity"});
   expect_bad_input(tide({"run", kDamBreak, "--frames", "1", "--video", "clip.avi"}),
@@ -781,7 +787,7 @@ TEST_F(CliTest, RenderBadValuesExitTwoNamingTheKey) {
 TEST_F(CliTest, VideoWithoutFfmpegStillSucceedsAndSaysHowToGetIt) {
   const fs::path out = work_ / "noffmpeg";
   const Result r = tide({"run", kDamBreak, "--frames", "1", "--out", out.string(), "--set", kSmall,
-                         "--set", "output.render_width=256", "--particle-format", "none",
+                         "--set", "output.render_width=240", "--particle-format", "none",
                          "--video", (work_ / "clip.mp4").string(), "--quiet"},
                         {"env", "PATH=/nonexistent"});
   EXPECT_EQ(r.status, 0) << r.err;
@@ -797,7 +803,7 @@ TEST_F(CliTest, VideoMp4AndGifWithFfmpeg) {
   for (const std::string name : {"clip.mp4", "clip.gif"}) {
     const fs::path out = work_ / ("video_" + name);
     const Result r = tide({"run", kDamBreak, "--frames", "3", "--out", out.string(), "--set", kSmall,
-                           "--set", "output.every=2", "--set", "output.render_width=257",
+                           "--set", "output.every=2", "--set", "output.render_width=241",
                            "--particle-format", "none", "--video", (work_ / name).string()});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(contains(r.err, "video: ")) << r.err;

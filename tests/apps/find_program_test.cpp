@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include <unistd.h>
@@ -29,12 +30,22 @@ TEST(FindProgram, APathMustBeAnExecutableFileAndANameIsLookedUpOnPath) {
   EXPECT_EQ(find_program((dir / "missing").string()), std::nullopt);
   EXPECT_EQ(find_program(dir.string()), std::nullopt) << "a directory is no program";
 
-  const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
+  const char* const path = std::getenv("PATH");
+  const std::optional<std::string> saved = path ? std::optional<std::string>(path) : std::nullopt;
   setenv("PATH", ("/nonexistent:" + dir.string()).c_str(), 1);
   EXPECT_EQ(find_program("tide-test-tool"), dir / "tide-test-tool");  // the second entry
   EXPECT_EQ(find_program("tide-test-data"), std::nullopt);
   EXPECT_EQ(find_program("tide-no-such-tool"), std::nullopt);
-  setenv("PATH", saved.c_str(), 1);
+  // An empty entry is the working directory.
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir);
+  setenv("PATH", "/nonexistent:", 1);
+  EXPECT_EQ(find_program("tide-test-tool"), fs::path(".") / "tide-test-tool");
+  fs::current_path(cwd);
+  // Without PATH, the system's default path, which holds sh.
+  unsetenv("PATH");
+  EXPECT_NE(find_program("sh"), std::nullopt);
+  if (saved) setenv("PATH", saved->c_str(), 1);
   fs::remove_all(dir);
 }
 

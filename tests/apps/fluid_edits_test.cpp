@@ -10,6 +10,7 @@
 #include "apps/fluid_edits.h"
 #include "apps/scene_config.h"
 #include "apps/simulation.h"
+#include "core/error.h"
 
 namespace tide {
 namespace {
@@ -75,6 +76,23 @@ TEST(FluidEdits, PushUnderApicScalesTheAffinePartByTheShareItKeeps) {
     if (d < 0.1) largest = std::max(largest, before[i].norm());
   }
   EXPECT_GT(largest, 0.1);  // the frame left affine parts to scale
+}
+
+// Settings the simulation refuses (here a solver name no registry entry has; in the viewer, a
+// solver the grid type cannot use) leave it with the settings it had, and it runs on.
+TEST(FluidEdits, RefusedParametersLeaveTheSimulationAsItWas) {
+  Simulation sim(small_dam_break());
+  const std::string solver = sim.config().step.pressure_solver.name;
+  const double cfl = sim.config().time.cfl;
+  StepParams step = sim.config().step;
+  TimeParams time = sim.config().time;
+  step.pressure_solver.name = "no_such_solver";
+  time.cfl = 3.0;
+  EXPECT_THROW(sim.set_parameters(step, time), InputError);
+  EXPECT_EQ(sim.config().step.pressure_solver.name, solver);
+  EXPECT_EQ(sim.config().time.cfl, cfl);
+  const FrameReport r = sim.advance_frame();
+  EXPECT_GT(r.pressure_iterations, 0);
 }
 
 TEST(FluidEdits, SetParametersTakesEffectOnTheNextFrame) {

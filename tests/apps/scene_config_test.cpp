@@ -686,8 +686,14 @@ TEST_F(SceneConfigTest, BadOverrides) {
   // One element of a list cannot be set: the message says to give the whole list.
   EXPECT_EQ(error_of(file, {"fluid_regions[0].box.max=[0.3,0.3]"}),
             "--set fluid_regions[0].box.max=[0.3,0.3]: fluid_regions[0].box.max: an override sets "
-            "a whole key, not one element of a list; expected fluid_regions=[...] with every "
-            "element");
+            "a whole key, not one element of its value; expected fluid_regions=VALUE with the "
+            "whole value (every element)");
+  EXPECT_EQ(error_of(file, {"fluid.viscosity[0]=1"}),
+            "--set fluid.viscosity[0]=1: fluid.viscosity[0]: an override sets a whole key, not "
+            "one element of its value; expected fluid.viscosity=VALUE with the whole value");
+  EXPECT_EQ(error_of(file, {"method[0].transfer=pic"}),
+            "--set method[0].transfer=pic: method[0].transfer: method is a section, not a list; "
+            "expected method.KEY=VALUE");
   std::string message = error_of(file, {"fluid.viscosity"});
   EXPECT_EQ(message.rfind("--set fluid.viscosity: malformed override; expected KEY=VALUE", 0), 0u)
       << message;
