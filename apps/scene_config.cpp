@@ -1464,10 +1464,10 @@ void apply_override(const std::string& text, const std::string& where, YAML::Nod
     // whole value; a section has no elements at all.
     if (const std::size_t bracket = part.find('['); bracket != std::string::npos && bracket > 0) {
       const std::string base = (path.empty() ? "" : path + ".") + part.substr(0, bracket);
-      if (find_spec(base))
+      if (const KeySpec* spec = find_spec(base))
         throw InputError(where + ": " + key + ": an override sets a whole key, not one element " +
                          "of its value; expected " + base + "=VALUE with the whole value" +
-                         (find_spec(base)->type.rfind("list", 0) == 0 ? " (every element)" : ""));
+                         (spec->type.rfind("list", 0) == 0 ? " (every element)" : ""));
       if (is_section(base))
         throw InputError(where + ": " + key + ": " + base + " is a section, not a list; " +
                          "expected " + base + ".KEY=VALUE");
