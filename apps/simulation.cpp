@@ -11,6 +11,7 @@
 #include "core/timer.h"
 #include "grids/grid_factory.h"
 #include "solvers/linear_solver_registry.h"
+#include "solvers/active_fields.h"
 #include "solvers/density_correction.h"
 #include "solvers/finite_check.h"
 #include "solvers/substep.h"
@@ -211,7 +212,8 @@ FrameReport Simulation::advance_frame() {
           DensityCorrectionParams{.strength = config_.step.density_correction,
                                   .rest_per_cell = static_cast<double>(config_.particles.per_cell),
                                   .min_surface_fraction = config_.step.min_surface_fraction,
-                                  .surface = config_.step.surface},
+                                  .surface = config_.step.surface,
+                                  .whole_grid = config_.step.whole_grid},
           *density_solver_, state_);
     } catch (const SimulationError& e) {
       throw SimulationError(after + ": stage " + stage + ": " + e.what());
@@ -243,6 +245,8 @@ FrameReport Simulation::advance_frame() {
 
 void Simulation::restore(int frame, SimState state) {
   state_ = std::move(state);
+  // Its fields are whatever the caller brings: the first substep resets them whole.
+  forget_active_region(state_);
   frame_ = frame;
   bin_particles(*grid_, state_.particles, state_.bins);
   // Moving colliders where they are at the restored time (not at t = 0, where the scene's

@@ -1,4 +1,5 @@
 add_library(tide_grids
+  active_region.cpp
   mac_grid.cpp
   quadtree_grid.cpp
   grid_factory.cpp

@@ -18,6 +18,7 @@ add_library(tide_solvers
   pressure_projection.cpp
   surface_curvature.cpp
   extrapolation.cpp
+  active_fields.cpp
   substep.cpp
   flip_step.cpp
   advection_reflection.cpp

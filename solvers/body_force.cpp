@@ -8,12 +8,22 @@
 namespace tide {
 
 void add_body_force(const Grid& grid, const Vec2& gravity, double dt, const CellField& liquid_phi,
-                    FaceField& u) {
+                    FaceField& u, const ActiveRegion* region) {
   const double du[2] = {dt * gravity.x(), dt * gravity.y()};
   auto liquid = [&](CellId c) { return c != kNoCell && liquid_phi[c] < 0.0; };
   with_concrete_grid(grid, [&](const auto& g) {
     using G = std::decay_t<decltype(g)>;
-    if constexpr (std::is_same_v<G, MacGrid>) {
+    auto face_by_face = [&](auto&& for_each_face) {
+      for_each_face([&](FaceId f) {
+        const double d = du[axis_index(g.face_axis(f))];
+        if (d == 0.0) return;  // (as the rows below: no face along a zero component changes)
+        const auto cells = g.face_cells(f);
+        if (liquid(cells[0]) || liquid(cells[1])) u[f] += d;
+      });
+    };
+    if (region != nullptr) {
+      face_by_face([&](auto&& body) { parallel_for_faces(g, region, body); });
+    } else if constexpr (std::is_same_v<G, MacGrid>) {
       // Row by row, the two cells of each face by offset (no division per face).
       const Index nx = g.nx(), ny = g.ny();
       parallel_for(static_cast<std::size_t>(ny + 1), [&](std::size_t row) {
@@ -27,11 +37,7 @@ void add_body_force(const Grid& grid, const Vec2& gravity, double dt, const Cell
             u[g.y_face(i, j)] += du[1];
       }, 64);
     } else {
-      parallel_for(static_cast<std::size_t>(g.num_faces()), [&](std::size_t f) {
-        const auto cells = g.face_cells(static_cast<FaceId>(f));
-        if (liquid(cells[0]) || liquid(cells[1]))
-          u[f] += du[axis_index(g.face_axis(static_cast<FaceId>(f)))];
-      }, 32768);
+      face_by_face([&](auto&& body) { parallel_for_faces(g, nullptr, body); });
     }
   });
 }

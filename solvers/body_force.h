@@ -7,11 +7,14 @@
 // one-cell sheet at 0.72 g). Bridson's book and Batty's flip2d likewise add g dt to every
 // vertical face; faces with no liquid next to them are left alone (extrapolation writes them).
 
+#include "grids/active_region.h"
 #include "grids/grid.h"
 
 namespace tide {
 
+// With a region (grids/active_region.h; it must hold every liquid cell) only its faces are
+// visited.
 void add_body_force(const Grid& grid, const Vec2& gravity, double dt, const CellField& liquid_phi,
-                    FaceField& face_velocity);
+                    FaceField& face_velocity, const ActiveRegion* region = nullptr);
 
 }  // namespace tide

@@ -2,15 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "core/parallel.h"
 #include "grids/grid_dispatch.h"
+#include "solvers/active_fields.h"
 #include "solvers/extrapolation.h"
 #include "solvers/liquid_level_set.h"
 #include "solvers/pressure_projection.h"
 #include "transfer/advect_particles.h"
 
 namespace tide {
+namespace {
+
+// Runs `back` when the call ends, by a return or an exception.
+struct BackToBackground {
+  std::function<void()> back;
+  ~BackToBackground() { back(); }
+};
+
+}  // namespace
 
 DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeometry& solids,
                                                 const DensityCorrectionParams& params,
@@ -18,15 +29,27 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
   DensityCorrectionStats stats;
   if (params.strength <= 0.0 || s.particles.empty()) return stats;
   bin_particles(grid, s.particles, s.bins);
-  liquid_level_set(grid, s.particles, s.bins, solids, params.surface, s.liquid_phi);
+  // The region: the level set's 2 cells, a collider cell beside the liquid, and the
+  // displacement's extrapolation layers beyond (solvers/active_fields.h).
+  const ActiveRegion* region = nullptr;
+  if (params.whole_grid)
+    forget_active_region(s);
+  else
+    region = enter_active_region(grid, solids, params.surface,
+                                 std::max(params.extrapolation_layers, 0) + 3,
+                                 RegionFields::kLevelSetAndValid, s);
+  liquid_level_set(grid, s.particles, s.bins, solids, params.surface, s.liquid_phi, region);
   PressureSystem sys =
-      assemble_fluid_laplacian(grid, solids, s.liquid_phi, params.min_surface_fraction);
+      assemble_fluid_laplacian(grid, solids, s.liquid_phi, params.min_surface_fraction, region);
   const Index n = static_cast<Index>(sys.row_cell.size());
   if (n == 0) return stats;
 
   // Relative particle density at cell centres: a scatter in a fixed order (column stripes on
   // the MAC grid, bin order otherwise), so the sums do not depend on the thread count.
-  CellField density = CellField::Zero(grid.num_cells());
+  // The scratch fields are at their background between calls (0, void 1, 0): a call works on
+  // its region and puts them back there at its end.
+  CellField& density = s.cell_density;
+  fill_cells(grid, region, density, 0.0);
   auto splat = [&](const auto& g, Index p) {
     const Stencil st = g.cell_stencil(s.particles.position[p]);
     for (int k = 0; k < st.count; ++k) density[st.id[k]] += st.weight[k];
@@ -35,7 +58,7 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
     for_each_particle_in_column_stripes(*mac, s.bins, [&](Index p) { splat(*mac, p); });
   else
     for (Index p : s.bins.order) splat(grid, p);
-  density /= params.rest_per_cell;
+  parallel_for_cells(grid, region, [&](CellId c) { density[c] /= params.rest_per_cell; });
 
   // The rest density a cell should read is 1 only where the kernel's support, the 3 x 3 block of
   // cells around it, is all liquid. The level set's radius makes the cells just beyond the
@@ -47,7 +70,17 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
   // the top layer against 1 pulled it down once per frame, by amounts the loose solve made vary
   // along the surface: a lattice pool then sloshed at 0.02 m/s.)
   auto holds_particles = [&](CellId c) { return s.bins.cell_start[c + 1] > s.bins.cell_start[c]; };
-  std::vector<std::uint8_t> is_void(static_cast<std::size_t>(grid.num_cells()), 1);
+  std::vector<std::uint8_t>& is_void = s.cell_void;
+  if (is_void.size() != static_cast<std::size_t>(grid.num_cells()) || region == nullptr)
+    is_void.assign(static_cast<std::size_t>(grid.num_cells()), 1);
+  FaceField& displacement = s.face_displacement;
+  fill_faces(grid, region, displacement, 0.0);
+  const BackToBackground restore{[&] {
+    fill_cells(grid, region, density, 0.0);
+    parallel_for(static_cast<std::size_t>(n),
+                 [&](std::size_t row) { is_void[sys.row_cell[row]] = 1; }, 4096);
+    fill_faces(grid, region, displacement, 0.0);
+  }};
   parallel_for(static_cast<std::size_t>(n), [&](std::size_t row) {
     const CellId c = sys.row_cell[row];
     bool next_to_non_fluid = false;
@@ -135,10 +168,9 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
   stats.solve = solver.solve(sys.matrix, pressure_layout(grid, solids, sys), sys.rhs, q);
 
   // Displacement -grad q on faces, extended a little into air, then interpolated at particles.
-  FaceField displacement = FaceField::Zero(grid.num_faces());
   subtract_cell_gradient(grid, solids, s.liquid_phi, sys, params.min_surface_fraction, q, 1.0,
-                         displacement, s.face_valid);
-  extrapolate_velocity(grid, params.extrapolation_layers, s.face_valid, displacement);
+                         displacement, s.face_valid, nullptr, region);
+  extrapolate_velocity(grid, params.extrapolation_layers, s.face_valid, displacement, region);
   for (FaceId f : solids.wall_faces) displacement[f] = 0.0;
   const double h = grid.min_cell_size();
   // Paths swept against the colliders (as after advection): half a cell is enough to carry a

@@ -37,6 +37,7 @@ struct DensityCorrectionParams {
   double min_surface_fraction = 0.01;
   LiquidSurfaceParams surface;
   int extrapolation_layers = 2;
+  bool whole_grid = false;  // as StepParams::whole_grid
 };
 
 struct DensityCorrectionStats {
@@ -46,7 +47,8 @@ struct DensityCorrectionStats {
 };
 
 // Reads grid, solids, params; writes state.particles.position (and the bins, liquid_phi and
-// face_valid scratch of state, rebuilt at the current positions).
+// face_valid scratch of state, rebuilt at the current positions, on the region near the liquid:
+// solvers/active_fields.h; its own scratch fields are back at their background at the end).
 DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeometry& solids,
                                                 const DensityCorrectionParams& params,
                                                 LinearSolver& solver, SimState& state);

@@ -75,23 +75,40 @@ void mark_first_front(const G& grid, const std::uint8_t* valid, std::uint8_t* qu
   }
 }
 
+// The first front: the invalid faces with a valid neighbour, in increasing id. With a region
+// (which holds them) its faces are tested one by one; without, marked lattice row by row.
+template <class G, class Walker>
+std::vector<FaceId> first_front(const G& grid, const ActiveRegion* region, const Walker& walker,
+                                const std::uint8_t* valid) {
+  if (region == nullptr) {
+    std::vector<std::uint8_t> queued(static_cast<std::size_t>(grid.num_faces()), 0);
+    mark_first_front(grid, valid, queued.data());
+    return parallel_collect_marked<FaceId>(queued.data(), queued.size());
+  }
+  return collect_faces(grid, region, [&](FaceId f) {
+    if (valid[f]) return false;
+    bool next_to_valid = false;
+    walker.for_each_face_neighbor(f, [&](FaceId nb) {
+      next_to_valid = next_to_valid || valid[nb];
+    });
+    return next_to_valid;
+  });
+}
+
 template <class G>
-std::size_t extrapolate(const G& grid, int layers, std::vector<std::uint8_t>& face_valid,
-                        FaceField& u) {
-  const Index faces = grid.num_faces();
+std::size_t extrapolate(const G& grid, int layers, const ActiveRegion* region,
+                        std::vector<std::uint8_t>& face_valid, FaceField& u) {
   const auto walker = neighbor_walker(grid);
   // The loops store bytes (the marks), so they read and write through local pointers: through
   // the containers every byte store would reload their data pointers.
   std::uint8_t* const valid = face_valid.data();
   double* const velocity = u.data();
-  // The first front: the invalid faces with a valid neighbour, in increasing id. A layer's
-  // values depend only on which faces were valid before it, never on the order within the
-  // front. `queued` marks faces already in a front.
-  std::vector<std::uint8_t> queued_marks(faces, 0);
-  std::uint8_t* const queued = queued_marks.data();
-  mark_first_front(grid, valid, queued);
-  std::vector<FaceId> front =
-      parallel_collect_marked<FaceId>(queued, static_cast<std::size_t>(faces));
+  // A layer's values depend only on which faces were valid before it, never on the order within
+  // the front. A face waiting in a front is marked kQueued in face_valid (not valid yet), so no
+  // face joins a front twice; the faces still queued when the layers run out go back to 0.
+  constexpr std::uint8_t kValid = 1, kQueued = 2;
+  std::vector<FaceId> front = first_front(grid, region, walker, valid);
+  for (FaceId f : front) valid[f] = kQueued;
   std::size_t filled = 0;
   std::vector<double> value;
   std::vector<FaceId> next;
@@ -105,7 +122,7 @@ std::size_t extrapolate(const G& grid, int layers, std::vector<std::uint8_t>& fa
       double sum = 0.0;
       int count = 0;
       walker.for_each_face_neighbor(members[k], [&](FaceId nb) {
-        if (valid[nb]) {
+        if (valid[nb] == kValid) {
           sum += velocity[nb];
           ++count;
         }
@@ -114,27 +131,31 @@ std::size_t extrapolate(const G& grid, int layers, std::vector<std::uint8_t>& fa
     }, 256);
     for (std::size_t k = 0; k < front.size(); ++k) {
       velocity[members[k]] = values[k];
-      valid[members[k]] = 1;
+      valid[members[k]] = kValid;
     }
     filled += front.size();
     next.clear();
     for (std::size_t k = 0; k < front.size(); ++k)
       walker.for_each_face_neighbor(members[k], [&](FaceId nb) {
-        if (!valid[nb] && !queued[nb]) {
-          queued[nb] = 1;
+        if (valid[nb] == 0) {
+          valid[nb] = kQueued;
           next.push_back(nb);
         }
       });
     front.swap(next);
   }
+  for (FaceId f : front) valid[f] = 0;
   return filled;
 }
 
 }  // namespace
 
 std::size_t extrapolate_velocity(const Grid& grid, int layers,
-                                 std::vector<std::uint8_t>& face_valid, FaceField& u) {
-  return with_concrete_grid(grid, [&](const auto& g) { return extrapolate(g, layers, face_valid, u); });
+                                 std::vector<std::uint8_t>& face_valid, FaceField& u,
+                                 const ActiveRegion* region) {
+  return with_concrete_grid(grid, [&](const auto& g) {
+    return extrapolate(g, layers, region, face_valid, u);
+  });
 }
 
 }  // namespace tide

@@ -8,13 +8,16 @@
 #include <cstdint>
 #include <vector>
 
+#include "grids/active_region.h"
 #include "grids/grid.h"
 
 namespace tide {
 
-// face_valid: in, 1 where face_velocity is known; out, also 1 on the faces filled.
-// Returns the number of faces filled.
+// face_valid: in, 1 where face_velocity is known (0 elsewhere); out, also 1 on the faces
+// filled. Returns the number of faces filled. With a region (grids/active_region.h) the first
+// front is looked for among its faces: it must hold every valid face and the faces `layers`
+// steps from them.
 std::size_t extrapolate_velocity(const Grid& grid, int layers, std::vector<std::uint8_t>& face_valid,
-                                 FaceField& face_velocity);
+                                 FaceField& face_velocity, const ActiveRegion* region = nullptr);
 
 }  // namespace tide

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <type_traits>
 
 #include "core/error.h"
 #include "core/parallel.h"
@@ -18,8 +19,16 @@ bool is_non_finite(double v) {
   return (std::bit_cast<std::uint64_t>(v) & kExponentBits) == kExponentBits;
 }
 
-// First non-finite of doubles[0, n): blocks of 8192 values (64 KiB) per task.
-std::ptrdiff_t first_non_finite_doubles(const double* v, std::size_t n) {
+// First non-finite of doubles[0, n), or (given ids) the first k with doubles[ids[k]]
+// non-finite: blocks of 8192 values (64 KiB) per task.
+template <class At = std::nullptr_t>
+std::ptrdiff_t first_non_finite_doubles(const double* values, std::size_t n, At ids = nullptr) {
+  const auto v = [=](std::size_t i) {
+    if constexpr (std::is_same_v<At, std::nullptr_t>)
+      return values[i];
+    else
+      return values[ids[i]];
+  };
   return reduce_blocks_ordered(
       n, std::ptrdiff_t{-1},
       [&](std::size_t begin, std::size_t end) -> std::ptrdiff_t {
@@ -31,13 +40,13 @@ std::ptrdiff_t first_non_finite_doubles(const double* v, std::size_t n) {
         double lane[8] = {};
         std::size_t i = begin;
         for (; i + 8 <= end; i += 8)
-          for (int k = 0; k < 8; ++k) lane[k] += v[i + k] - v[i + k];
-        for (; i < end; ++i) lane[0] += v[i] - v[i];
+          for (int k = 0; k < 8; ++k) lane[k] += v(i + k) - v(i + k);
+        for (; i < end; ++i) lane[0] += v(i) - v(i);
         double sum = 0.0;
         for (double l : lane) sum += l;
         if (sum == 0.0) return -1;
         for (std::size_t i = begin; i < end; ++i)
-          if (is_non_finite(v[i])) return static_cast<std::ptrdiff_t>(i);
+          if (is_non_finite(v(i))) return static_cast<std::ptrdiff_t>(i);
         return -1;
       },
       [](std::ptrdiff_t a, std::ptrdiff_t b) { return a >= 0 ? a : b; }, 8192);
@@ -78,11 +87,19 @@ std::ptrdiff_t first_non_finite(std::span<const Vec2> values) {
 
 namespace {
 
-// Throws at the first non-finite entry of `values`, placed by where(index).
+// Throws at the first non-finite entry of `values` (of its entries at ids, in increasing id,
+// given ids), placed by where(index).
 template <class Where>
 void require_finite_doubles(std::string_view stage, std::string_view name,
-                            std::span<const double> values, Where&& where) {
-  const std::ptrdiff_t bad = first_non_finite(values);
+                            std::span<const double> values, const std::vector<Index>* ids,
+                            Where&& where) {
+  std::ptrdiff_t bad = -1;
+  if (ids == nullptr) {
+    bad = first_non_finite(values);
+  } else {
+    bad = first_non_finite_doubles(values.data(), ids->size(), ids->data());
+    if (bad >= 0) bad = (*ids)[static_cast<std::size_t>(bad)];
+  }
   if (bad < 0) return;
   fail(stage, name, values[static_cast<std::size_t>(bad)], where(static_cast<Index>(bad)));
 }
@@ -90,9 +107,9 @@ void require_finite_doubles(std::string_view stage, std::string_view name,
 }  // namespace
 
 void require_finite_on_faces(const Grid& grid, std::string_view stage, std::string_view name,
-                             const FaceField& values) {
+                             const FaceField& values, const ActiveRegion* region) {
   require_finite_doubles(stage, name, std::span<const double>(values.data(), values.size()),
-                         [&](FaceId f) {
+                         region ? &region->faces : nullptr, [&](FaceId f) {
                            return "face " + std::to_string(f) + " (" +
                                   (grid.face_axis(f) == Axis::kX ? "x" : "y") + "-face at " +
                                   point(grid.face_center(f)) + ")";
@@ -100,9 +117,9 @@ void require_finite_on_faces(const Grid& grid, std::string_view stage, std::stri
 }
 
 void require_finite_on_cells(const Grid& grid, std::string_view stage, std::string_view name,
-                             const CellField& values) {
+                             const CellField& values, const ActiveRegion* region) {
   require_finite_doubles(stage, name, std::span<const double>(values.data(), values.size()),
-                         [&](CellId c) {
+                         region ? &region->cells : nullptr, [&](CellId c) {
                            return "cell " + std::to_string(c) + " (centre " +
                                   point(grid.cell_center(c)) + ")";
                          });

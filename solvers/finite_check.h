@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "grids/active_region.h"
 #include "grids/grid.h"
 
 namespace tide {
@@ -29,10 +30,12 @@ std::ptrdiff_t first_non_finite(std::span<const Vec2> values);
 //   faces:     "at face F (x-face at (X, Y) m)"   values has grid.num_faces() entries
 //   cells:     "at cell C (centre (X, Y) m)"      values has grid.num_cells() entries
 //   particles: "at particle P, position (X, Y) m" values and position have one entry per particle
+// With a region (grids/active_region.h) only its faces (cells) are scanned: the step's stages
+// write nothing else, and the fields hold their (finite) background values outside it.
 void require_finite_on_faces(const Grid& grid, std::string_view stage, std::string_view name,
-                             const FaceField& values);
+                             const FaceField& values, const ActiveRegion* region = nullptr);
 void require_finite_on_cells(const Grid& grid, std::string_view stage, std::string_view name,
-                             const CellField& values);
+                             const CellField& values, const ActiveRegion* region = nullptr);
 void require_finite_on_particles(std::string_view stage, std::string_view name,
                                  const std::vector<Vec2>& values,
                                  const std::vector<Vec2>& position);

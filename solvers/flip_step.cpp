@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/timer.h"
+#include "solvers/active_fields.h"
 #include "solvers/advection_reflection.h"
 #include "solvers/body_force.h"
 #include "solvers/extrapolation.h"
@@ -45,11 +46,13 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
     clock.restart();
   };
   auto name = [](Stage stage) { return kStageNames[static_cast<int>(stage)]; };
+  // The stages below work on `region` (null: the whole grid), set after the bins.
+  const ActiveRegion* region = nullptr;
   auto check_faces = [&](Stage stage, const char* field, const FaceField& values) {
-    timed_check([&] { require_finite_on_faces(grid, name(stage), field, values); });
+    timed_check([&] { require_finite_on_faces(grid, name(stage), field, values, region); });
   };
   auto check_cells = [&](Stage stage, const char* field, const CellField& values) {
-    timed_check([&] { require_finite_on_cells(grid, name(stage), field, values); });
+    timed_check([&] { require_finite_on_cells(grid, name(stage), field, values, region); });
   };
   auto check_particles = [&](Stage stage, const char* field, const std::vector<Vec2>& values) {
     timed_check([&] {
@@ -74,15 +77,22 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
     lap(Stage::kSources);
   }
 
-  // particles (and their C_p under APIC) -> bins, face_velocity, face_weight,
-  // face_velocity_saved, liquid_phi. After the bins, the faces' velocities and the level set
-  // read only the particles and the bins, so at two threads they run side by side, one per
-  // thread (core/parallel.h; the water drop's stage went from 1.81 to 1.32 ms per substep; at
-  // 1,048,576 particles no difference was measurable).
+  // particles (and their C_p under APIC) -> bins, region (the last one's fields back to their
+  // background), face_velocity, face_weight, face_velocity_saved, liquid_phi. The region is the
+  // cells within reach of every write of the substep: the level set's 2 cells, a collider cell
+  // beside the liquid, and the extrapolation's layers beyond. After the bins, the faces'
+  // velocities and the level set read only the particles and the bins, so at two threads they
+  // run side by side, one per thread (core/parallel.h; the water drop's stage went from 1.81 to
+  // 1.32 ms per substep; at 1,048,576 particles no difference was measurable).
   bin_particles(grid, s.particles, s.bins);
+  if (p.whole_grid)
+    forget_active_region(s);
+  else
+    region = enter_active_region(grid, solids, p.surface, std::max(extrapolation_layers, 0) + 3,
+                                 RegionFields::kAll, s);
   parallel_invoke(
       [&] {
-        particles_to_faces(grid, s.particles, s.bins, s.face_velocity, s.face_weight);
+        particles_to_faces(grid, s.particles, s.bins, s.face_velocity, s.face_weight, region);
         // Faces no particle reached get the velocity of their neighbours (Batty's flip2d does
         // the same): the level set marks cells liquid up to r beyond the particles, and a 0
         // left on their faces would read as a velocity jump to the projection and brake a
@@ -91,18 +101,27 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
         s.face_valid.resize(grid.num_faces());
         const double* const weight = s.face_weight.data();
         std::uint8_t* const valid = s.face_valid.data();
-        parallel_for(static_cast<std::size_t>(grid.num_faces()),
-                     [=](std::size_t f) { valid[f] = weight[f] > 0.0; }, 32768);
-        extrapolate_velocity(grid, extrapolation_layers, s.face_valid, s.face_velocity);
-        if (flip_ratio > 0.0) s.face_velocity_saved = s.face_velocity;
+        parallel_for_faces(grid, region, [=](FaceId f) { valid[f] = weight[f] > 0.0; });
+        extrapolate_velocity(grid, extrapolation_layers, s.face_valid, s.face_velocity, region);
+        if (flip_ratio > 0.0) {
+          if (s.face_velocity_saved.size() != s.face_velocity.size() || region == nullptr) {
+            s.face_velocity_saved = s.face_velocity;
+          } else {
+            double* const saved = s.face_velocity_saved.data();
+            const double* const u = s.face_velocity.data();
+            parallel_for_faces(grid, region, [=](FaceId f) { saved[f] = u[f]; });
+          }
+        }
       },
-      [&] { liquid_level_set(grid, s.particles, s.bins, solids, p.surface, s.liquid_phi); });
+      [&] {
+        liquid_level_set(grid, s.particles, s.bins, solids, p.surface, s.liquid_phi, region);
+      });
   lap(Stage::kTransferToGrid);
   check_faces(Stage::kTransferToGrid, "face_velocity", s.face_velocity);
   check_cells(Stage::kTransferToGrid, "liquid_phi", s.liquid_phi);
 
   // face_velocity += dt g on every face next to a liquid cell (liquid_phi < 0)
-  add_body_force(grid, p.gravity, dt, s.liquid_phi, s.face_velocity);
+  add_body_force(grid, p.gravity, dt, s.liquid_phi, s.face_velocity, region);
   lap(Stage::kForces);
   check_faces(Stage::kForces, "face_velocity", s.face_velocity);
 
@@ -143,7 +162,8 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
         ProjectionParams{.density = p.density,
                          .min_surface_fraction = p.min_surface_fraction,
                          .warm_start = p.pressure_solver.warm_start,
-                         .face_surface_pressure = capillary ? &s.face_surface_pressure : nullptr},
+                         .face_surface_pressure = capillary ? &s.face_surface_pressure : nullptr,
+                         .region = region},
         solvers.pressure, s.face_velocity, s.cell_pressure, s.face_valid);
   });
   lap(Stage::kPressure);
@@ -151,7 +171,7 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
   check_faces(Stage::kPressure, "face_velocity", s.face_velocity);
 
   // face_velocity on faces near the fluid that are not valid; then solid faces constrained
-  extrapolate_velocity(grid, extrapolation_layers, s.face_valid, s.face_velocity);
+  extrapolate_velocity(grid, extrapolation_layers, s.face_valid, s.face_velocity, region);
   constrain_solid_faces(grid, solids, s.face_velocity);
   lap(Stage::kExtrapolation);
   check_faces(Stage::kExtrapolation, "face_velocity", s.face_velocity);
@@ -196,7 +216,7 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
     lap(Stage::kSources);
   }
 
-  s.cfl_speed = max_fluid_cell_velocity_component(grid, s.liquid_phi, s.face_velocity);
+  s.cfl_speed = max_fluid_cell_velocity_component(grid, s.liquid_phi, s.face_velocity, region);
   s.time += dt;
   return stats;
 }

@@ -65,7 +65,7 @@ double surface_distance(const Vec2& x, const Particles& particles, const LiquidS
 }
 
 void level_set_mac(const MacGrid& grid, const Particles& particles, const ParticleBins& bins,
-                   const LiquidSurfaceParams& sp, CellField& phi) {
+                   const LiquidSurfaceParams& sp, const ActiveRegion* region, CellField& phi) {
   const double h = grid.min_cell_size();
   const double r = sp.radius_cells() * h;
   const Index nx = grid.nx(), ny = grid.ny();
@@ -77,20 +77,32 @@ void level_set_mac(const MacGrid& grid, const Particles& particles, const Partic
   // no race), and collected in order. The loops read the bins and the marks through local
   // pointers: a byte store may alias anything, so through the containers every store reloaded
   // their sizes and data (the level set took 22% longer on the water drop).
-  std::vector<std::uint8_t> mark(grid.num_cells(), 0);
-  std::uint8_t* const marks = mark.data();
-  const CellId* const occupied_cells = bins.occupied.data();
-  parallel_for(bins.occupied.size(), [=](std::size_t k) {
-    const CellId c = occupied_cells[k];
-    const Index i = c % nx, j = c / nx;
-    const Index i0 = std::max<Index>(0, i - 2), i1 = std::min(nx - 1, i + 2);
-    for (Index jj = std::max<Index>(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
-      for (Index ii = i0; ii <= i1; ++ii)
-        std::atomic_ref<std::uint8_t>(marks[ii + nx * jj]).store(1, std::memory_order_relaxed);
-  }, 4096);
-  const std::vector<CellId> band =
-      parallel_collect_marked<CellId>(marks, static_cast<std::size_t>(grid.num_cells()));
+  // With a region (which holds that band) its cells are tested instead: a cell is in the band
+  // when a particle is in its 5 x 5 block, each of whose rows is one run of the bins' order.
   const Index* const start = bins.cell_start.data();
+  std::vector<CellId> band;
+  if (region != nullptr) {
+    band = collect_cells(grid, region, [&](CellId c) {
+      const Index i = c % nx, j = c / nx;
+      const Index i0 = std::max<Index>(0, i - 2), i1 = std::min(nx - 1, i + 2);
+      for (Index jj = std::max<Index>(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
+        if (start[nx * jj + i1 + 1] > start[nx * jj + i0]) return true;
+      return false;
+    });
+  } else {
+    std::vector<std::uint8_t> mark(grid.num_cells(), 0);
+    std::uint8_t* const marks = mark.data();
+    const CellId* const occupied_cells = bins.occupied.data();
+    parallel_for(bins.occupied.size(), [=](std::size_t k) {
+      const CellId c = occupied_cells[k];
+      const Index i = c % nx, j = c / nx;
+      const Index i0 = std::max<Index>(0, i - 2), i1 = std::min(nx - 1, i + 2);
+      for (Index jj = std::max<Index>(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
+        for (Index ii = i0; ii <= i1; ++ii)
+          std::atomic_ref<std::uint8_t>(marks[ii + nx * jj]).store(1, std::memory_order_relaxed);
+    }, 4096);
+    band = parallel_collect_marked<CellId>(marks, static_cast<std::size_t>(grid.num_cells()));
+  }
   const Index* const order = bins.order.data();
   const Vec2* const position = particles.position.data();
   auto occupied = [=](Index i, Index j) {
@@ -181,13 +193,16 @@ void liquid_level_set_hashed(const Grid& grid, const Particles& particles,
   }
 }
 
+double liquid_phi_far(const Grid& grid, const LiquidSurfaceParams& params) {
+  return (kExactRangeCells - params.radius_cells()) * grid.min_cell_size();
+}
+
 void liquid_level_set(const Grid& grid, const Particles& particles, const ParticleBins& bins,
                       const SolidGeometry& solids, const LiquidSurfaceParams& params,
-                      CellField& phi) {
-  const double h = grid.min_cell_size();
-  phi.setConstant(grid.num_cells(), (kExactRangeCells - params.radius_cells()) * h);
+                      CellField& phi, const ActiveRegion* region) {
+  fill_cells(grid, region, phi, liquid_phi_far(grid, params));
   if (const auto* mac = dynamic_cast<const MacGrid*>(&grid))
-    level_set_mac(*mac, particles, bins, params, phi);
+    level_set_mac(*mac, particles, bins, params, region, phi);
   else
     liquid_level_set_hashed(grid, particles, bins, params, phi);
   if (solids.has_colliders()) extend_into_colliders(grid, solids, phi);

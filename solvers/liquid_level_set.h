@@ -28,6 +28,7 @@
 // solids, so the pressure sees no spurious free surface against a collider.
 
 #include "core/particles.h"
+#include "grids/active_region.h"
 #include "grids/grid.h"
 #include "grids/solid_geometry.h"
 #include "solvers/step_params.h"
@@ -35,9 +36,14 @@
 
 namespace tide {
 
+// With a region (grids/active_region.h; it must hold every cell within 2 cells of a
+// particle) only its cells are written: the rest must already hold liquid_phi_far.
 void liquid_level_set(const Grid& grid, const Particles& particles, const ParticleBins& bins,
                       const SolidGeometry& solids, const LiquidSurfaceParams& params,
-                      CellField& liquid_phi);
+                      CellField& liquid_phi, const ActiveRegion* region = nullptr);
+
+// The value of liquid_phi beyond 2.5 cells of every particle (positive: air).
+double liquid_phi_far(const Grid& grid, const LiquidSurfaceParams& params);
 
 // The same field through the generic Grid interface and the seed's PointHashGrid (the path a
 // non-MAC grid takes); exposed for tests that compare the two.

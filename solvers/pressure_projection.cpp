@@ -75,13 +75,12 @@ void label_components(const G& grid, const FaceField& w, PressureSystem& sys) {
 template <class G, class Beside>
 PressureSystem fluid_laplacian(const G& grid, const SolidGeometry& solids,
                                const CellField& liquid_phi, double min_surface_fraction,
-                               Beside&& beside) {
+                               const ActiveRegion* region, Beside&& beside) {
   PressureSystem sys;
   const Index cells = grid.num_cells();
   const FaceField& w = solids.face_fluid_fraction;
   // Unknowns: fluid cells with an open face, in increasing cell id.
-  sys.row_cell = parallel_collect<CellId>(static_cast<std::size_t>(cells), [&](std::size_t ci) {
-    const CellId c = static_cast<CellId>(ci);
+  sys.row_cell = collect_cells(grid, region, [&](CellId c) {
     if (liquid_phi[c] >= 0.0) return false;
     for (const CellFace& cf : grid.cell_faces(c))
       if (w[cf.face] > 0.0) return true;
@@ -190,9 +189,11 @@ void add_surface_pressure(const G& grid, const SolidGeometry& solids, const Cell
 
 PressureSystem assemble_fluid_laplacian(const Grid& grid, const SolidGeometry& solids,
                                         const CellField& liquid_phi,
-                                        double min_surface_fraction) {
+                                        double min_surface_fraction,
+                                        const ActiveRegion* region) {
   return with_concrete_grid(grid, [&](const auto& g) {
-    return fluid_laplacian(g, solids, liquid_phi, min_surface_fraction, [](PressureSystem&) {});
+    return fluid_laplacian(g, solids, liquid_phi, min_surface_fraction, region,
+                           [](PressureSystem&) {});
   });
 }
 
@@ -233,7 +234,7 @@ PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& s
   // rhs = -(rho/dt) * fractional-weighted flux out of each cell, beside the matrix.
   const double rho_over_dt = params.density / dt;
   PressureSystem sys = with_concrete_grid(grid, [&](const auto& g) {
-    return fluid_laplacian(g, solids, liquid_phi, params.min_surface_fraction,
+    return fluid_laplacian(g, solids, liquid_phi, params.min_surface_fraction, params.region,
                            [&](PressureSystem& s) {
       parallel_for(s.row_cell.size(), [&](std::size_t row) {
         double flux = 0.0;
@@ -254,12 +255,12 @@ void subtract_cell_gradient(const Grid& any_grid, const SolidGeometry& solids,
                             const CellField& liquid_phi, const PressureSystem& sys,
                             double min_surface_fraction, const Eigen::VectorXd& q, double scale,
                             FaceField& field, std::vector<std::uint8_t>& face_valid,
-                            const FaceField* surface_q) {
+                            const FaceField* surface_q, const ActiveRegion* region) {
   with_concrete_grid(any_grid, [&](const auto& grid) {
   // Work over the fluid rows only; each face is written by one row: its minus-side cell if
   // that is a row, else its plus-side cell.
   const FaceField& w = solids.face_fluid_fraction;
-  face_valid.assign(any_grid.num_faces(), 0);
+  fill_faces(any_grid, region, face_valid, std::uint8_t{0});
   auto row_of = [&](CellId c) { return c == kNoCell ? -1 : sys.cell_row[c]; };
   parallel_for(sys.row_cell.size(), [&](std::size_t row) {
     const CellId c = sys.row_cell[row];
@@ -326,7 +327,8 @@ ProjectionStats project_pressure(const Grid& grid, const SolidGeometry& solids,
 
   // u -= dt/rho grad p, the pressure at the surface 0 or face_surface_pressure.
   subtract_cell_gradient(grid, solids, liquid_phi, sys, params.min_surface_fraction, p,
-                         dt / params.density, u, face_valid, params.face_surface_pressure);
+                         dt / params.density, u, face_valid, params.face_surface_pressure,
+                         params.region);
   stats.divergence_max = with_concrete_grid(grid, [&](const auto& g) {
     return parallel_max(static_cast<std::size_t>(n), 0.0, [&](std::size_t row) {
       const CellId c = sys.row_cell[row];

@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "grids/active_region.h"
 #include "grids/grid.h"
 #include "grids/solid_geometry.h"
 #include "solvers/linear_solver.h"
@@ -46,6 +47,9 @@ struct ProjectionParams {
   // The liquid's pressure at the free surface [Pa] on each face between a fluid unknown and an
   // air cell (read only there); null = 0 (the plain free surface). Must outlive the call.
   const FaceField* face_surface_pressure = nullptr;
+  // Where the liquid is (grids/active_region.h): it must hold every cell with liquid_phi < 0
+  // and its neighbours; null = the whole grid. Must outlive the call.
+  const ActiveRegion* region = nullptr;
 };
 
 struct PressureSystem {
@@ -72,7 +76,8 @@ PressureSystem assemble_pressure_system(const Grid& grid, const SolidGeometry& s
 // The matrix, unknowns and closed components of the system above, with rhs = 0. The same
 // operator serves any cell potential with a Dirichlet free surface and Neumann solids.
 PressureSystem assemble_fluid_laplacian(const Grid& grid, const SolidGeometry& solids,
-                                        const CellField& liquid_phi, double min_surface_fraction);
+                                        const CellField& liquid_phi, double min_surface_fraction,
+                                        const ActiveRegion* region = nullptr);
 
 // Where the system's unknowns live (cells), for solvers that use the grid (SystemLayout). The
 // result views `system` and `solids`: keep both alive while it is used.
@@ -85,13 +90,16 @@ void make_rhs_consistent(PressureSystem& system);
 
 // field_f -= scale * (q_+ - q_-) / (theta_f d_f) on every open face next to a fluid unknown
 // (q = 0 at the free surface, theta_f of the way to the air cell); marks those faces in
-// face_valid (resized to num_faces, others 0). q is indexed by unknown (row). surface_q
-// (optional): the value of q at the free surface on fluid-air faces instead of 0.
+// face_valid (resized to num_faces, others 0; with a region, which must hold the system's
+// cells, only its faces are cleared: the rest must be 0 already). q is indexed by unknown
+// (row). surface_q (optional): the value of q at the free surface on fluid-air faces instead
+// of 0.
 void subtract_cell_gradient(const Grid& grid, const SolidGeometry& solids,
                             const CellField& liquid_phi, const PressureSystem& system,
                             double min_surface_fraction, const Eigen::VectorXd& q, double scale,
                             FaceField& field, std::vector<std::uint8_t>& face_valid,
-                            const FaceField* surface_q = nullptr);
+                            const FaceField* surface_q = nullptr,
+                            const ActiveRegion* region = nullptr);
 
 // Max over fluid cells of the fractional-weighted divergence [1/s].
 double max_fluid_divergence(const Grid& grid, const SolidGeometry& solids,

@@ -3,9 +3,11 @@
 // every stage names the members it reads and writes.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/particles.h"
+#include "grids/active_region.h"
 #include "grids/grid.h"
 #include "solvers/fluid_sources.h"
 #include "transfer/particle_bins.h"
@@ -30,9 +32,21 @@ struct SimState {
   ParticleBins bins;              // particles by cell (rebuilt each substep)
   std::vector<Vec2> start_positions;  // before advection (only with colliders: the sweep)
   std::vector<Vec2> particle_grid_velocity;  // face_velocity at each particle after G2P (scratch)
+  // The density correction's scratch (solvers/density_correction.cpp), left at 0 (cell_void: 1)
+  // between its calls.
+  CellField cell_density;
+  std::vector<std::uint8_t> cell_void;
+  FaceField face_displacement;
   // Largest velocity component the next substep's CFL rule sees [m/s]: the fluid cells' after
   // each substep, the particles' before the first.
   double cfl_speed = 0.0;
+  // Where the fields may differ from their background (solvers/active_fields.h), the region of
+  // the last stage that wrote them; none (the whole grid) before the first substep, after a
+  // resume and on grids that work whole. face_velocity, face_weight and face_velocity_saved:
+  // the last substep's; liquid_phi and face_valid: the last substep's or density correction's.
+  std::optional<ActiveRegion> velocity_region, scratch_region;
+  // Faces the boundary stages wrote outside the region (those near solids, the colliders' inside)
+  std::vector<FaceId> solid_faces_written;
   SourceState sources;  // random stream and volume accounts of the sources and drains
 };
 

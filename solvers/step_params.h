@@ -107,6 +107,10 @@ struct StepParams {
   // Continuous sources, drains and the particle budget (solvers/fluid_sources.h); empty: the
   // stage does nothing.
   SourceParams sources;
+  // Every stage over the whole grid instead of the region near the liquid
+  // (grids/active_region.h): the same bits, more work. Not a scene key: the reference the tests
+  // hold the region to.
+  bool whole_grid = false;
 };
 
 struct TimeParams {

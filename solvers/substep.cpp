@@ -21,10 +21,10 @@ double max_particle_velocity_component(const Particles& particles) {
 }
 
 double max_fluid_cell_velocity_component(const Grid& grid, const CellField& liquid_phi,
-                                         const FaceField& u) {
+                                         const FaceField& u, const ActiveRegion* region) {
   return with_concrete_grid(grid, [&](const auto& g) {
-    return parallel_max(static_cast<std::size_t>(g.num_cells()), 0.0, [&](std::size_t ci) {
-      const CellId c = static_cast<CellId>(ci);
+    return parallel_max(cell_count(g, region), 0.0, [&](std::size_t k) {
+      const CellId c = cell_at(region, k);
       if (liquid_phi[c] >= 0.0) return 0.0;
       Vec2 sum = Vec2::Zero();
       for (const CellFace& cf : g.cell_faces(c))

@@ -16,6 +16,7 @@
 // surface at the start of the step), so a longer step lets grid-scale ripples grow.
 
 #include "core/particles.h"
+#include "grids/active_region.h"
 #include "grids/grid.h"
 #include "solvers/step_params.h"
 
@@ -27,9 +28,10 @@ double max_particle_speed(const Particles& particles);
 double max_particle_velocity_component(const Particles& particles);
 
 // Largest |component| of the cell-centre velocity (mean of the two faces per axis) over cells
-// with liquid_phi < 0.
+// with liquid_phi < 0 (those of the region, which must hold them all, given one).
 double max_fluid_cell_velocity_component(const Grid& grid, const CellField& liquid_phi,
-                                         const FaceField& face_velocity);
+                                         const FaceField& face_velocity,
+                                         const ActiveRegion* region = nullptr);
 
 // Largest dt with (v_max + |g| dt) dt <= cfl * h, capped at max_dt.
 double cfl_time_step(double max_speed, double gravity_magnitude, double cfl, double h,

@@ -25,6 +25,7 @@ tide_test_executable(tide_core_tests
 tide_test_executable(tide_grids_tests
   grids/grid_conformance_test.cpp
   grids/mac_grid_test.cpp
+  grids/active_region_test.cpp
 )
 tide_test_executable(tide_transfer_tests
   transfer/transfer_test.cpp
@@ -76,6 +77,7 @@ tide_test_executable(tide_scene_tests
   scenes/rotating_container_test.cpp
   scenes/apic_scenes_test.cpp
   scenes/solids_and_sources_test.cpp
+  scenes/active_region_test.cpp
 )
 
 tide_test_executable(tide_validation_tests

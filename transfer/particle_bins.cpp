@@ -28,17 +28,25 @@ void bin_particles(const Grid& grid, const Particles& particles, ParticleBins& b
     // lists the occupied cells (start[c] is then the end of c), and a placement from the last
     // particle to the first that moves each start[c] back to the start of c. Stable: a cell's
     // particles land in increasing index.
+    // The sum runs over the cells from the first occupied to the last: before them every
+    // start is 0, after them n (a small liquid on a large grid costs its own cells).
     Index* const start = bins.cell_start.data();
     const CellId* const cell_of = bins.particle_cell.data();
-    for (std::size_t p = 0; p < n; ++p) ++start[cell_of[p]];
+    CellId first = cells, last = -1;
+    for (std::size_t p = 0; p < n; ++p) {
+      const CellId c = cell_of[p];
+      ++start[c];
+      first = std::min(first, c);
+      last = std::max(last, c);
+    }
     bins.occupied.clear();
     Index end = 0;
-    for (Index c = 0; c < cells; ++c) {
+    for (Index c = first; c <= last; ++c) {
       if (start[c] > 0) bins.occupied.push_back(c);
       end += start[c];
       start[c] = end;
     }
-    start[cells] = static_cast<Index>(n);
+    std::fill(start + last + 1, start + cells + 1, static_cast<Index>(n));
     Index* const order = bins.order.data();
     for (std::size_t p = n; p-- > 0;) order[--start[cell_of[p]]] = static_cast<Index>(p);
   } else {

@@ -54,10 +54,10 @@ void splat(const G& grid, const Particles& particles, Index p, FaceField& sum_wu
 }  // namespace
 
 void particles_to_faces(const Grid& grid, const Particles& particles, const ParticleBins& bins,
-                        FaceField& face_velocity, FaceField& face_weight) {
-  const Index faces = grid.num_faces();
-  face_velocity.setZero(faces);
-  face_weight.setZero(faces);
+                        FaceField& face_velocity, FaceField& face_weight,
+                        const ActiveRegion* region) {
+  fill_faces(grid, region, face_velocity, 0.0);
+  fill_faces(grid, region, face_weight, 0.0);
   if (const auto* mac = dynamic_cast<const MacGrid*>(&grid)) {
     for_each_particle_in_column_stripes(*mac, bins, [&](Index p) {
       splat(*mac, particles, p, face_velocity, face_weight);
@@ -66,9 +66,9 @@ void particles_to_faces(const Grid& grid, const Particles& particles, const Part
     for (Index p : bins.order) splat(grid, particles, p, face_velocity, face_weight);
   }
   // A cheap body: large chunks, or the task overhead outweighs the work.
-  parallel_for(static_cast<std::size_t>(faces), [&](std::size_t f) {
+  parallel_for_faces(grid, region, [&](FaceId f) {
     if (face_weight[f] > 0.0) face_velocity[f] /= face_weight[f];
-  }, 32768);
+  });
 }
 
 }  // namespace tide

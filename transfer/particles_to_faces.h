@@ -17,12 +17,16 @@
 // serial scatter in bin order.
 
 #include "core/particles.h"
+#include "grids/active_region.h"
 #include "grids/grid.h"
 #include "transfer/particle_bins.h"
 
 namespace tide {
 
+// With a region (grids/active_region.h; it must hold every cell within 1 cell of a particle)
+// only its faces are written: the rest must already be 0 in both fields.
 void particles_to_faces(const Grid& grid, const Particles& particles, const ParticleBins& bins,
-                        FaceField& face_velocity, FaceField& face_weight);
+                        FaceField& face_velocity, FaceField& face_weight,
+                        const ActiveRegion* region = nullptr);
 
 }  // namespace tide
