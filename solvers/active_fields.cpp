@@ -38,6 +38,7 @@ void forget_active_region(SimState& s) {
   s.scratch_region.reset();
   s.velocity_region.reset();
   s.solid_faces_written.clear();
+  s.pressure_cells.reset();
 }
 
 }  // namespace tide

@@ -5,8 +5,8 @@
 // a new region, the fields of the last region go back to their background.
 //
 // The background: face_velocity, face_weight and face_velocity_saved 0, face_valid 0,
-// liquid_phi its far value (liquid_phi_far). cell_pressure is not reset (it is the next
-// solve's first guess); the projection clears it whole.
+// liquid_phi its far value (liquid_phi_far). cell_pressure is not reset here (it is the next
+// solve's first guess): the projection clears the last solve's cells (SimState::pressure_cells).
 
 #include "grids/active_region.h"
 #include "grids/grid.h"

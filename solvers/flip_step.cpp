@@ -163,7 +163,8 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
                          .min_surface_fraction = p.min_surface_fraction,
                          .warm_start = p.pressure_solver.warm_start,
                          .face_surface_pressure = capillary ? &s.face_surface_pressure : nullptr,
-                         .region = region},
+                         .region = region,
+                         .pressure_cells = region ? &s.pressure_cells : nullptr},
         solvers.pressure, s.face_velocity, s.cell_pressure, s.face_valid);
   });
   lap(Stage::kPressure);

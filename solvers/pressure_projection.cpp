@@ -322,8 +322,14 @@ ProjectionStats project_pressure(const Grid& grid, const SolidGeometry& solids,
   if (n > 0)
     stats.solve = solver.solve(sys.matrix, pressure_layout(grid, solids, sys), sys.rhs, p, scale);
 
-  cell_pressure.setZero(grid.num_cells());
+  if (params.pressure_cells != nullptr && params.pressure_cells->has_value() &&
+      cell_pressure.size() == grid.num_cells()) {
+    for (CellId c : **params.pressure_cells) cell_pressure[c] = 0.0;
+  } else {
+    cell_pressure.setZero(grid.num_cells());
+  }
   for (Index row = 0; row < n; ++row) cell_pressure[sys.row_cell[row]] = p[row];
+  if (params.pressure_cells != nullptr) *params.pressure_cells = sys.row_cell;
 
   // u -= dt/rho grad p, the pressure at the surface 0 or face_surface_pressure.
   subtract_cell_gradient(grid, solids, liquid_phi, sys, params.min_surface_fraction, p,

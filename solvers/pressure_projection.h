@@ -30,6 +30,7 @@
 // max_c |div_c| <= tol * ||b||_2 * dt / (rho * min_c V_c).
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "grids/active_region.h"
@@ -50,6 +51,9 @@ struct ProjectionParams {
   // Where the liquid is (grids/active_region.h): it must hold every cell with liquid_phi < 0
   // and its neighbours; null = the whole grid. Must outlive the call.
   const ActiveRegion* region = nullptr;
+  // Where cell_pressure may be nonzero on entry (the last solve's cells; nullopt: anywhere), and
+  // this solve's cells on exit; null: cell_pressure is cleared whole. Must outlive the call.
+  std::optional<std::vector<CellId>>* pressure_cells = nullptr;
 };
 
 struct PressureSystem {

@@ -47,6 +47,8 @@ struct SimState {
   std::optional<ActiveRegion> velocity_region, scratch_region;
   // Faces the boundary stages wrote outside the region (those near solids, the colliders' inside)
   std::vector<FaceId> solid_faces_written;
+  // The cells of the last pressure solve, where cell_pressure may be nonzero (none: anywhere).
+  std::optional<std::vector<CellId>> pressure_cells;
   SourceState sources;  // random stream and volume accounts of the sources and drains
 };
 

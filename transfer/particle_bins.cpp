@@ -21,7 +21,6 @@ void bin_particles(const Grid& grid, const Particles& particles, ParticleBins& b
   with_concrete_grid(grid, [&](const auto& g) {
     parallel_for(n, [&](std::size_t p) { bins.particle_cell[p] = g.locate(particles.position[p]); });
   });
-  bins.cell_start.assign(cells + 1, 0);
   bins.order.resize(n);
   if (n < kParallelBinning) {
     // Counting sort in three passes: count into start[c], an inclusive prefix sum that also
@@ -29,16 +28,24 @@ void bin_particles(const Grid& grid, const Particles& particles, ParticleBins& b
     // particle to the first that moves each start[c] back to the start of c. Stable: a cell's
     // particles land in increasing index.
     // The sum runs over the cells from the first occupied to the last: before them every
-    // start is 0, after them n (a small liquid on a large grid costs its own cells).
-    Index* const start = bins.cell_start.data();
+    // start is 0, after them n. Only the starts that differ from the last binning's are
+    // written (a small liquid on a large grid costs its own cells, not the grid's).
     const CellId* const cell_of = bins.particle_cell.data();
     CellId first = cells, last = -1;
     for (std::size_t p = 0; p < n; ++p) {
-      const CellId c = cell_of[p];
-      ++start[c];
-      first = std::min(first, c);
-      last = std::max(last, c);
+      first = std::min(first, cell_of[p]);
+      last = std::max(last, cell_of[p]);
     }
+    const Index count = static_cast<Index>(n);
+    const bool known = bins.range_first >= 0 &&
+                       bins.cell_start.size() == static_cast<std::size_t>(cells) + 1;
+    if (!known) bins.cell_start.assign(static_cast<std::size_t>(cells) + 1, 0);
+    Index* const start = bins.cell_start.data();
+    // [lo, hi]: the cells whose start is not 0 (before) or the old count (after) now.
+    const CellId lo = known ? std::min(first, bins.range_first) : 0;
+    const CellId hi = known ? std::max(last, bins.range_last) : cells - 1;
+    if (known) std::fill(start + std::min(lo, cells), start + hi + 1, 0);
+    for (std::size_t p = 0; p < n; ++p) ++start[cell_of[p]];
     bins.occupied.clear();
     Index end = 0;
     for (Index c = first; c <= last; ++c) {
@@ -46,13 +53,19 @@ void bin_particles(const Grid& grid, const Particles& particles, ParticleBins& b
       end += start[c];
       start[c] = end;
     }
-    std::fill(start + last + 1, start + cells + 1, static_cast<Index>(n));
+    std::fill(start + last + 1, start + hi + 1, count);
+    if (!known || count != bins.range_count) std::fill(start + hi + 1, start + cells + 1, count);
+    bins.range_first = n > 0 ? first : 0;
+    bins.range_last = n > 0 ? last : -1;
+    bins.range_count = count;
     Index* const order = bins.order.data();
     for (std::size_t p = n; p-- > 0;) order[--start[cell_of[p]]] = static_cast<Index>(p);
   } else {
     // The same result in parallel: integer counts by atomic increments (exact in any order),
     // placement by atomic cursors, then each cell's few particles sorted by index, which
     // restores the stable order whatever the placement order was.
+    bins.cell_start.assign(static_cast<std::size_t>(cells) + 1, 0);
+    bins.range_first = -1;
     parallel_for(n, [&](std::size_t p) {
       std::atomic_ref<Index>(bins.cell_start[bins.particle_cell[p] + 1])
           .fetch_add(1, std::memory_order_relaxed);

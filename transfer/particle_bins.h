@@ -20,6 +20,11 @@ struct ParticleBins {
   std::vector<Index> cell_start;      // size num_cells + 1; particles of c: order[start[c]..start[c+1])
   std::vector<Index> order;           // particle indices sorted by cell
   std::vector<CellId> occupied;       // cells holding at least one particle, increasing
+  // The last serial binning's first and last occupied cell and particle count: the next one
+  // rewrites only the starts between them and its own (before every start is 0, after it the
+  // count). range_first < 0: unknown, all starts are rewritten.
+  CellId range_first = -1, range_last = -1;
+  Index range_count = 0;
 
   std::span<const Index> particles_in(CellId c) const {
     return {order.data() + cell_start[c], order.data() + cell_start[c + 1]};

@@ -65,6 +65,14 @@ void expect_background_outside_the_region(const Simulation& sim, const std::stri
   std::size_t bad_phi = 0;
   for (CellId c = 0; c < grid.num_cells(); ++c) bad_phi += !in_scratch[c] && s.liquid_phi[c] != far;
   EXPECT_EQ(bad_phi, 0u) << where;
+  // The pressure is 0 but in the last solve's cells.
+  ASSERT_TRUE(s.pressure_cells.has_value()) << where;
+  std::vector<std::uint8_t> solved(static_cast<std::size_t>(grid.num_cells()), 0);
+  for (CellId c : *s.pressure_cells) solved[c] = 1;
+  std::size_t bad_pressure = 0;
+  for (CellId c = 0; c < grid.num_cells(); ++c)
+    bad_pressure += !solved[c] && s.cell_pressure[c] != 0.0;
+  EXPECT_EQ(bad_pressure, 0u) << where;
   // The density correction's scratch is back to its background after every call.
   EXPECT_TRUE((s.cell_density.array() == 0.0).all()) << where;
   EXPECT_TRUE((s.face_displacement.array() == 0.0).all()) << where;

@@ -466,6 +466,33 @@ TEST(SortParticlesByCell, PermutesEveryArrayAlikeStablyByCellAndLeavesValidBins)
   }
 }
 
+// Bins binned again (the step's, which rewrite only the starts that change) equal fresh ones
+// as a blob wanders, grows, shrinks, empties and comes back, in other rows and columns.
+TEST(BinParticles, BinsBinnedAgainEqualFreshOnesAsTheParticlesMoveComeAndGo) {
+  const MacGrid grid(Box2(Vec2(0.0, 0.0), Vec2(1.0, 0.5)), 37, 19);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  ParticleBins reused;
+  for (int round = 0; round < 40; ++round) {
+    // A blob of 0 to 300 particles somewhere in the box (every fifth round: none).
+    const int count = round % 5 == 4 ? 0 : static_cast<int>(300 * u(rng));
+    const Vec2 centre(u(rng), 0.5 * u(rng));
+    const double radius = 0.02 + 0.3 * u(rng);
+    Particles q;
+    for (int k = 0; k < count; ++k) {
+      const Vec2 x = centre + radius * Vec2(2.0 * u(rng) - 1.0, 2.0 * u(rng) - 1.0);
+      q.push_back(Vec2(std::clamp(x.x(), 0.0, 0.999), std::clamp(x.y(), 0.0, 0.499)),
+                  Vec2::Zero());
+    }
+    bin_particles(grid, q, reused);
+    ParticleBins fresh;
+    bin_particles(grid, q, fresh);
+    EXPECT_EQ(reused.cell_start, fresh.cell_start) << "round " << round;
+    EXPECT_EQ(reused.order, fresh.order) << "round " << round;
+    EXPECT_EQ(reused.occupied, fresh.occupied) << "round " << round;
+  }
+}
+
 TEST(BinParticles, NoParticlesGivesEmptyBins) {
   const MacGrid grid(kUnit, 8, 4);
   ParticleBins bins;
