@@ -6,7 +6,10 @@
 //
 // What "the whole state" is: everything flip_step() and the frame loop carry from one substep
 // to the next. The other members of SimState (face_velocity_saved, face_weight, face_valid,
-// bins) are rebuilt from these before they are read, every substep.
+// bins, the density correction's scratch) are rebuilt from these before they are read, every
+// substep; the record of where the fields differ from their background (the regions,
+// solid_faces_written, pressure_cells: solvers/active_fields.h) is cleared on a restore, so the
+// first substep after it resets the fields whole.
 //   frame, time, cfl_speed (the next substep's CFL speed), substeps (a total, for the summary),
 //   every array of Particles (Particles::for_each_array), face_velocity (the viewer and the
 //   vorticity colouring read it), cell_pressure (the pressure solve's warm start), liquid_phi.

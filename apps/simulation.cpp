@@ -84,6 +84,9 @@ void Simulation::set_parameters(const StepParams& step, const TimeParams& time) 
   const TimeParams old_time = config_.time;
   config_.step = step;
   config_.time = time;
+  // The fields' background may change with them (the level set's far value follows the
+  // surface's radius): the next substep resets them whole.
+  forget_active_region(state_);
   try {
     make_solvers();
   } catch (...) {

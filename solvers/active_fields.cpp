@@ -1,8 +1,14 @@
 #include "solvers/active_fields.h"
 
+#include <algorithm>
+
 #include "solvers/liquid_level_set.h"
 
 namespace tide {
+
+int active_region_rings(int extrapolation_layers) {
+  return kLiquidBandCells + kColliderLiquidCells + std::max(extrapolation_layers, 0);
+}
 
 const ActiveRegion* enter_active_region(const Grid& grid, const SolidGeometry& solids,
                                         const LiquidSurfaceParams& surface, int rings,

@@ -20,10 +20,16 @@ namespace tide {
 // only liquid_phi and face_valid (it leaves the velocities of the frame's last substep).
 enum class RegionFields { kAll, kLevelSetAndValid };
 
-// Reads s.bins, solids (the faces the boundary stages write wherever they are: the domain
-// walls', the faces near solids, the colliders' inside); writes the fields of `which` back to
-// their background on their last region, and s's regions. Returns the new region, the cells
-// within `rings` cells of a particle: null on grids that work on the whole grid.
+// The rings of cells around the particles that hold every write of a stage whose
+// extrapolation runs `extrapolation_layers` layers: the level set's band, a collider cell
+// beside the liquid (extend_into_colliders) and the layers beyond the fluid cells' faces.
+int active_region_rings(int extrapolation_layers);
+
+// Reads s.bins, solids (the faces the boundary stages write wherever they are: the faces near
+// solids, the colliders' inside; the domain walls' faces they set to 0, the background);
+// writes the fields of `which` back to their background on their last region, and s's
+// regions. Returns the new region, the cells within `rings` cells of a particle: null on grids
+// that work on the whole grid.
 const ActiveRegion* enter_active_region(const Grid& grid, const SolidGeometry& solids,
                                         const LiquidSurfaceParams& surface, int rings,
                                         RegionFields which, SimState& s);

@@ -15,10 +15,12 @@ void add_body_force(const Grid& grid, const Vec2& gravity, double dt, const Cell
     using G = std::decay_t<decltype(g)>;
     auto face_by_face = [&](auto&& for_each_face) {
       for_each_face([&](FaceId f) {
-        const double d = du[axis_index(g.face_axis(f))];
-        if (d == 0.0) return;  // (as the rows below: no face along a zero component changes)
+        const Axis axis = g.face_axis(f);
+        // As the rows below: x-faces are left alone when gravity has no x component (the
+        // common case); y-faces always get their du (+0 turns a -0 into +0).
+        if (axis == Axis::kX && du[0] == 0.0) return;
         const auto cells = g.face_cells(f);
-        if (liquid(cells[0]) || liquid(cells[1])) u[f] += d;
+        if (liquid(cells[0]) || liquid(cells[1])) u[f] += du[axis_index(axis)];
       });
     };
     if (region != nullptr) {

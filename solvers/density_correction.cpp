@@ -29,14 +29,14 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
   DensityCorrectionStats stats;
   if (params.strength <= 0.0 || s.particles.empty()) return stats;
   bin_particles(grid, s.particles, s.bins);
-  // The region: the level set's 2 cells, a collider cell beside the liquid, and the
-  // displacement's extrapolation layers beyond (solvers/active_fields.h).
+  // The region: within reach of the level set, the system and the displacement's
+  // extrapolation (solvers/active_fields.h).
   const ActiveRegion* region = nullptr;
   if (params.whole_grid)
     forget_active_region(s);
   else
     region = enter_active_region(grid, solids, params.surface,
-                                 std::max(params.extrapolation_layers, 0) + 3,
+                                 active_region_rings(params.extrapolation_layers),
                                  RegionFields::kLevelSetAndValid, s);
   liquid_level_set(grid, s.particles, s.bins, solids, params.surface, s.liquid_phi, region);
   PressureSystem sys =

@@ -47,8 +47,9 @@ struct DensityCorrectionStats {
 };
 
 // Reads grid, solids, params; writes state.particles.position (and the bins, liquid_phi and
-// face_valid scratch of state, rebuilt at the current positions, on the region near the liquid:
-// solvers/active_fields.h; its own scratch fields are back at their background at the end).
+// face_valid scratch of state, rebuilt at the current positions, on the region near the liquid,
+// which becomes state.scratch_region (with whole_grid: every region of state is forgotten);
+// solvers/active_fields.h. Its own scratch fields are back at their background at the end.)
 DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeometry& solids,
                                                 const DensityCorrectionParams& params,
                                                 LinearSolver& solver, SimState& state);

@@ -13,10 +13,11 @@
 
 namespace tide {
 
-// face_valid: in, 1 where face_velocity is known (0 elsewhere); out, also 1 on the faces
-// filled. Returns the number of faces filled. With a region (grids/active_region.h) the first
-// front is looked for among its faces: it must hold every valid face and the faces `layers`
-// steps from them.
+// face_valid: in, 1 where face_velocity is known and 0 elsewhere (no other value); out, also 1
+// on the faces filled. Returns the number of faces filled. With a region (grids/active_region.h)
+// the first front (the invalid faces next to a valid one) is looked for among its faces, so it
+// must hold them; the layers beyond are written wherever they reach (the caller's region must
+// hold them for its fields to stay at their background outside it).
 std::size_t extrapolate_velocity(const Grid& grid, int layers, std::vector<std::uint8_t>& face_valid,
                                  FaceField& face_velocity, const ActiveRegion* region = nullptr);
 

@@ -87,18 +87,20 @@ std::ptrdiff_t first_non_finite(std::span<const Vec2> values) {
 
 namespace {
 
-// Throws at the first non-finite entry of `values` (of its entries at ids, in increasing id,
-// given ids), placed by where(index).
+// Throws at the first non-finite entry of `values` (given ids, of its entries at ids, in
+// increasing id, and at the ids of `also`), placed by where(index).
 template <class Where>
 void require_finite_doubles(std::string_view stage, std::string_view name,
                             std::span<const double> values, const std::vector<Index>* ids,
-                            Where&& where) {
+                            std::span<const Index> also, Where&& where) {
   std::ptrdiff_t bad = -1;
   if (ids == nullptr) {
     bad = first_non_finite(values);
   } else {
     bad = first_non_finite_doubles(values.data(), ids->size(), ids->data());
     if (bad >= 0) bad = (*ids)[static_cast<std::size_t>(bad)];
+    for (const Index id : also)
+      if (is_non_finite(values[static_cast<std::size_t>(id)]) && (bad < 0 || id < bad)) bad = id;
   }
   if (bad < 0) return;
   fail(stage, name, values[static_cast<std::size_t>(bad)], where(static_cast<Index>(bad)));
@@ -107,9 +109,10 @@ void require_finite_doubles(std::string_view stage, std::string_view name,
 }  // namespace
 
 void require_finite_on_faces(const Grid& grid, std::string_view stage, std::string_view name,
-                             const FaceField& values, const ActiveRegion* region) {
+                             const FaceField& values, const ActiveRegion* region,
+                             std::span<const FaceId> also) {
   require_finite_doubles(stage, name, std::span<const double>(values.data(), values.size()),
-                         region ? &region->faces : nullptr, [&](FaceId f) {
+                         region ? &region->faces : nullptr, also, [&](FaceId f) {
                            return "face " + std::to_string(f) + " (" +
                                   (grid.face_axis(f) == Axis::kX ? "x" : "y") + "-face at " +
                                   point(grid.face_center(f)) + ")";
@@ -119,7 +122,7 @@ void require_finite_on_faces(const Grid& grid, std::string_view stage, std::stri
 void require_finite_on_cells(const Grid& grid, std::string_view stage, std::string_view name,
                              const CellField& values, const ActiveRegion* region) {
   require_finite_doubles(stage, name, std::span<const double>(values.data(), values.size()),
-                         region ? &region->cells : nullptr, [&](CellId c) {
+                         region ? &region->cells : nullptr, {}, [&](CellId c) {
                            return "cell " + std::to_string(c) + " (centre " +
                                   point(grid.cell_center(c)) + ")";
                          });

@@ -30,10 +30,13 @@ std::ptrdiff_t first_non_finite(std::span<const Vec2> values);
 //   faces:     "at face F (x-face at (X, Y) m)"   values has grid.num_faces() entries
 //   cells:     "at cell C (centre (X, Y) m)"      values has grid.num_cells() entries
 //   particles: "at particle P, position (X, Y) m" values and position have one entry per particle
-// With a region (grids/active_region.h) only its faces (cells) are scanned: the step's stages
-// write nothing else, and the fields hold their (finite) background values outside it.
+// With a region (grids/active_region.h) only its faces (cells), and `also` (the faces the
+// boundary stages write along solids, anywhere), are scanned: the step's stages write nothing
+// else, and the fields hold their (finite) background values outside them. The face named is
+// the lowest bad id of both.
 void require_finite_on_faces(const Grid& grid, std::string_view stage, std::string_view name,
-                             const FaceField& values, const ActiveRegion* region = nullptr);
+                             const FaceField& values, const ActiveRegion* region = nullptr,
+                             std::span<const FaceId> also = {});
 void require_finite_on_cells(const Grid& grid, std::string_view stage, std::string_view name,
                              const CellField& values, const ActiveRegion* region = nullptr);
 void require_finite_on_particles(std::string_view stage, std::string_view name,

@@ -49,7 +49,9 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
   // The stages below work on `region` (null: the whole grid), set after the bins.
   const ActiveRegion* region = nullptr;
   auto check_faces = [&](Stage stage, const char* field, const FaceField& values) {
-    timed_check([&] { require_finite_on_faces(grid, name(stage), field, values, region); });
+    timed_check([&] {
+      require_finite_on_faces(grid, name(stage), field, values, region, s.solid_faces_written);
+    });
   };
   auto check_cells = [&](Stage stage, const char* field, const CellField& values) {
     timed_check([&] { require_finite_on_cells(grid, name(stage), field, values, region); });
@@ -79,8 +81,8 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
 
   // particles (and their C_p under APIC) -> bins, region (the last one's fields back to their
   // background), face_velocity, face_weight, face_velocity_saved, liquid_phi. The region is the
-  // cells within reach of every write of the substep: the level set's 2 cells, a collider cell
-  // beside the liquid, and the extrapolation's layers beyond. After the bins, the faces'
+  // cells within reach of every write of the substep (active_region_rings) but the boundary
+  // stages' along solids (solvers/active_fields.h). After the bins, the faces'
   // velocities and the level set read only the particles and the bins, so at two threads they
   // run side by side, one per thread (core/parallel.h; the water drop's stage went from 1.81 to
   // 1.32 ms per substep; at 1,048,576 particles no difference was measurable).
@@ -88,8 +90,8 @@ StepStats flip_substep(const Grid& grid, const SolidGeometry& solids, const Step
   if (p.whole_grid)
     forget_active_region(s);
   else
-    region = enter_active_region(grid, solids, p.surface, std::max(extrapolation_layers, 0) + 3,
-                                 RegionFields::kAll, s);
+    region = enter_active_region(grid, solids, p.surface,
+                                 active_region_rings(extrapolation_layers), RegionFields::kAll, s);
   parallel_invoke(
       [&] {
         particles_to_faces(grid, s.particles, s.bins, s.face_velocity, s.face_weight, region);

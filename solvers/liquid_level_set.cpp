@@ -72,20 +72,22 @@ void level_set_mac(const MacGrid& grid, const Particles& particles, const Partic
   // The farthest a point of a cell is from its centre: 0.71 h on square cells, more on cells of
   // another aspect (h is the smaller side).
   const double corner = 0.5 * grid.spacing().norm();
-  // Cells within 2 rings of an occupied cell, each listed once, in increasing id. Marks are
-  // set in parallel (a cell marked by two occupied cells gets the same 1 twice: atomic stores,
-  // no race), and collected in order. The loops read the bins and the marks through local
-  // pointers: a byte store may alias anything, so through the containers every store reloaded
-  // their sizes and data (the level set took 22% longer on the water drop).
-  // With a region (which holds that band) its cells are tested instead: a cell is in the band
-  // when a particle is in its 5 x 5 block, each of whose rows is one run of the bins' order.
+  // The band: the cells within kLiquidBandCells (2) of an occupied cell, each listed once, in
+  // increasing id. With a region (which holds the band) its cells are tested: a cell is in the
+  // band when a particle is in its 5 x 5 block, each of whose rows is one run of the bins'
+  // order. Without one, every occupied cell marks its block, in parallel (a cell marked twice
+  // gets the same 1: atomic stores, no race), and the marks are collected in order; the loops
+  // read the bins and the marks through local pointers: a byte store may alias anything, so
+  // through the containers every store reloaded their sizes and data (the level set took 22%
+  // longer on the water drop).
+  constexpr Index kBand = kLiquidBandCells;
   const Index* const start = bins.cell_start.data();
   std::vector<CellId> band;
   if (region != nullptr) {
     band = collect_cells(grid, region, [&](CellId c) {
       const Index i = c % nx, j = c / nx;
-      const Index i0 = std::max<Index>(0, i - 2), i1 = std::min(nx - 1, i + 2);
-      for (Index jj = std::max<Index>(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
+      const Index i0 = std::max<Index>(0, i - kBand), i1 = std::min(nx - 1, i + kBand);
+      for (Index jj = std::max<Index>(0, j - kBand); jj <= std::min(ny - 1, j + kBand); ++jj)
         if (start[nx * jj + i1 + 1] > start[nx * jj + i0]) return true;
       return false;
     });
@@ -96,8 +98,8 @@ void level_set_mac(const MacGrid& grid, const Particles& particles, const Partic
     parallel_for(bins.occupied.size(), [=](std::size_t k) {
       const CellId c = occupied_cells[k];
       const Index i = c % nx, j = c / nx;
-      const Index i0 = std::max<Index>(0, i - 2), i1 = std::min(nx - 1, i + 2);
-      for (Index jj = std::max<Index>(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
+      const Index i0 = std::max<Index>(0, i - kBand), i1 = std::min(nx - 1, i + kBand);
+      for (Index jj = std::max<Index>(0, j - kBand); jj <= std::min(ny - 1, j + kBand); ++jj)
         for (Index ii = i0; ii <= i1; ++ii)
           std::atomic_ref<std::uint8_t>(marks[ii + nx * jj]).store(1, std::memory_order_relaxed);
     }, 4096);

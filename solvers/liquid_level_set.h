@@ -45,6 +45,12 @@ void liquid_level_set(const Grid& grid, const Particles& particles, const Partic
 // The value of liquid_phi beyond 2.5 cells of every particle (positive: air).
 double liquid_phi_far(const Grid& grid, const LiquidSurfaceParams& params);
 
+// How far from a particle liquid_phi is computed (the cells within this many cells of an
+// occupied one; the rest hold liquid_phi_far), and how far beyond that a collider cell can be
+// marked liquid (extend_into_colliders: a cell beside a liquid one).
+inline constexpr int kLiquidBandCells = 2;
+inline constexpr int kColliderLiquidCells = 1;
+
 // The same field through the generic Grid interface and the seed's PointHashGrid (the path a
 // non-MAC grid takes); exposed for tests that compare the two.
 void liquid_level_set_hashed(const Grid& grid, const Particles& particles,

@@ -5,7 +5,10 @@
 // path that writes a field: FLIP and APIC, advection-reflection, CFL 5 (particles moving several
 // cells a substep, seven extrapolation layers), two bodies in one row and in separate rows,
 // viscosity, the law of the wall, surface tension on no-slip walls, static, moving and rotating
-// colliders, sources and drains.
+// colliders, sources and drains, the narrowest region (one extrapolation layer) beside
+// colliders with the widest surface radius, no density correction, the parallel binning
+// (65,536 particles or more), and parameters changed in mid-run (the level set's far value
+// with the surface's radius).
 
 #include <gtest/gtest.h>
 
@@ -24,6 +27,7 @@ struct RegionCase {
   const char* scene;
   std::vector<std::string> overrides;
   int frames;
+  bool change_radius = false;  // solver.surface.radius 2 from frame 5 on (set_parameters)
 };
 
 std::vector<RegionCase> region_cases() {
@@ -39,6 +43,13 @@ std::vector<RegionCase> region_cases() {
       {"paddle_tank", "paddle_tank", {}, 30},
       {"water_wheel", "water_wheel", {}, 40},
       {"jet_fill", "jet_fill", {}, 30},
+      {"paddle_tank_narrow", "paddle_tank",
+       {"solver.extrapolation.layers=1", "solver.surface.radius=2"}, 30},
+      {"dam_break_no_density_correction", "dam_break",
+       {"solver.density_correction.strength=0"}, 20},
+      {"dam_break_83k_particles", "dam_break",
+       {"domain.resolution=[400,400]", "particles.per_cell=9"}, 4},
+      {"dam_break_radius_changed", "dam_break", {}, 12, true},
   };
 }
 
@@ -50,21 +61,31 @@ void expect_background_outside_the_region(const Simulation& sim, const std::stri
   ASSERT_TRUE(s.scratch_region.has_value()) << where;
   std::vector<std::uint8_t> in_velocity(static_cast<std::size_t>(grid.num_faces()), 0);
   for (FaceId f : s.velocity_region->faces) in_velocity[f] = 1;
+  const std::vector<std::uint8_t> in_velocity_region = in_velocity;
   for (FaceId f : s.solid_faces_written) in_velocity[f] = 1;
-  std::size_t bad_velocity = 0, bad_weight = 0;
+  const bool saved = s.face_velocity_saved.size() == grid.num_faces();
+  std::size_t bad_velocity = 0, bad_weight = 0, bad_saved = 0;
   for (FaceId f = 0; f < grid.num_faces(); ++f) {
+    bad_saved += saved && !in_velocity_region[f] && s.face_velocity_saved[f] != 0.0;
     if (in_velocity[f]) continue;
     bad_velocity += s.face_velocity[f] != 0.0;
     bad_weight += s.face_weight[f] != 0.0;
   }
   EXPECT_EQ(bad_velocity, 0u) << where;
   EXPECT_EQ(bad_weight, 0u) << where;
+  EXPECT_EQ(bad_saved, 0u) << where;
   std::vector<std::uint8_t> in_scratch(static_cast<std::size_t>(grid.num_cells()), 0);
   for (CellId c : s.scratch_region->cells) in_scratch[c] = 1;
   const double far = liquid_phi_far(grid, sim.config().step.surface);
   std::size_t bad_phi = 0;
   for (CellId c = 0; c < grid.num_cells(); ++c) bad_phi += !in_scratch[c] && s.liquid_phi[c] != far;
   EXPECT_EQ(bad_phi, 0u) << where;
+  std::vector<std::uint8_t> in_scratch_faces(static_cast<std::size_t>(grid.num_faces()), 0);
+  for (FaceId f : s.scratch_region->faces) in_scratch_faces[f] = 1;
+  std::size_t bad_valid = 0;
+  for (FaceId f = 0; f < grid.num_faces(); ++f)
+    bad_valid += !in_scratch_faces[f] && s.face_valid[f];
+  EXPECT_EQ(bad_valid, 0u) << where;
   // The pressure is 0 but in the last solve's cells.
   ASSERT_TRUE(s.pressure_cells.has_value()) << where;
   std::vector<std::uint8_t> solved(static_cast<std::size_t>(grid.num_cells()), 0);
@@ -89,6 +110,12 @@ TEST(ActiveRegionScenes, RunsOnTheRegionGiveTheBitsOfRunsOverTheWholeGrid) {
     // The region is what a substep works on: smaller than the grid on every scene here.
     std::size_t largest_region = 0;
     for (int f = 1; f <= c.frames; ++f) {
+      if (c.change_radius && f == 5)
+        for (Simulation* sim : {&region_run, &whole_run}) {
+          StepParams step = sim->config().step;
+          step.surface.radius = 2.0;
+          sim->set_parameters(step, sim->config().time);
+        }
       region_run.advance_frame();
       whole_run.advance_frame();
       const std::string where = std::string(c.name) + ", frame " + std::to_string(f);
@@ -101,6 +128,10 @@ TEST(ActiveRegionScenes, RunsOnTheRegionGiveTheBitsOfRunsOverTheWholeGrid) {
       ASSERT_TRUE(a.face_velocity == b.face_velocity) << where;
       ASSERT_TRUE(a.liquid_phi == b.liquid_phi) << where;
       ASSERT_TRUE(a.cell_pressure == b.cell_pressure) << where;
+      ASSERT_TRUE(a.face_weight == b.face_weight) << where;
+      ASSERT_TRUE(a.face_velocity_saved == b.face_velocity_saved) << where;
+      ASSERT_TRUE(a.face_valid == b.face_valid) << where;
+      ASSERT_EQ(a.cfl_speed, b.cfl_speed) << where;
       EXPECT_FALSE(b.velocity_region.has_value()) << where;
       expect_background_outside_the_region(region_run, where);
       if (HasFatalFailure()) return;

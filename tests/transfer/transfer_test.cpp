@@ -491,6 +491,25 @@ TEST(BinParticles, BinsBinnedAgainEqualFreshOnesAsTheParticlesMoveComeAndGo) {
     EXPECT_EQ(reused.order, fresh.order) << "round " << round;
     EXPECT_EQ(reused.occupied, fresh.occupied) << "round " << round;
   }
+  // The parallel path (65,536 particles or more) between serial ones, and the same bins on a
+  // grid of as many cells in another shape.
+  const MacGrid turned(Box2(Vec2(0.0, 0.0), Vec2(0.5, 1.0)), 19, 37);
+  for (const int count : {70000, 120, 70000, 0, 300}) {
+    for (const MacGrid* g : {&grid, &turned}) {
+      Particles q;
+      const Box2 box = g->domain();
+      for (int k = 0; k < count; ++k)
+        q.push_back(Vec2(box.min.x() + 0.999 * u(rng) * box.size().x(),
+                         box.min.y() + 0.999 * u(rng) * box.size().y() * (k % 2 ? 0.3 : 1.0)),
+                    Vec2::Zero());
+      bin_particles(*g, q, reused);
+      ParticleBins fresh;
+      bin_particles(*g, q, fresh);
+      EXPECT_EQ(reused.cell_start, fresh.cell_start) << count;
+      EXPECT_EQ(reused.order, fresh.order) << count;
+      EXPECT_EQ(reused.occupied, fresh.occupied) << count;
+    }
+  }
 }
 
 TEST(BinParticles, NoParticlesGivesEmptyBins) {
