@@ -7,20 +7,22 @@
 namespace tide {
 namespace {
 
-// ids[offset[r] ..] = first[r], first[r] + 1, ..., first[r] + count[r] - 1 for each run r, the
-// runs in parallel (a large liquid covers most of the grid: a million cells and two million
-// faces on the 1024^2 scene).
+// runs <- the runs (first[r], count[r]) that are not empty; ids <- their ids, the runs in
+// parallel (a large liquid covers most of the grid: a million cells and two million faces on
+// the 1024^2 scene).
 void write_runs(const std::vector<Index>& first, const std::vector<Index>& count,
-                std::vector<Index>& ids) {
-  const std::size_t rows = first.size();
-  std::vector<std::size_t> offset(rows + 1, 0);
-  for (std::size_t r = 0; r < rows; ++r)
-    offset[r + 1] = offset[r] + static_cast<std::size_t>(count[r]);
-  ids.resize(offset[rows]);
+                std::vector<IdRun>& runs, std::vector<Index>& ids) {
+  runs.clear();
+  for (std::size_t r = 0; r < first.size(); ++r)
+    if (count[r] > 0) runs.push_back(IdRun{first[r], count[r]});
+  std::vector<std::size_t> offset(runs.size() + 1, 0);
+  for (std::size_t r = 0; r < runs.size(); ++r)
+    offset[r + 1] = offset[r] + static_cast<std::size_t>(runs[r].count);
+  ids.resize(offset[runs.size()]);
   Index* const out = ids.data();
-  parallel_for(rows, [&](std::size_t r) {
+  parallel_for(runs.size(), [&](std::size_t r) {
     Index* const run = out + offset[r];
-    for (Index k = 0; k < count[r]; ++k) run[k] = first[r] + k;
+    for (Index k = 0; k < runs[r].count; ++k) run[k] = runs[r].first + k;
   }, 16);
 }
 
@@ -30,6 +32,8 @@ bool build_active_region(const Grid& grid, std::span<const CellId> occupied, int
                          ActiveRegion& region) {
   region.cells.clear();
   region.faces.clear();
+  region.cell_runs.clear();
+  region.face_runs.clear();
   const auto* mac = dynamic_cast<const MacGrid*>(&grid);
   if (mac == nullptr) return false;
   const Index nx = mac->nx(), ny = mac->ny(), r = std::max(rings, 0);
@@ -55,7 +59,7 @@ bool build_active_region(const Grid& grid, std::span<const CellId> occupied, int
     first[j] = a[j] + nx * j;
     count[j] = std::max<Index>(0, b[j] - a[j] + 1);
   }
-  write_runs(first, count, region.cells);
+  write_runs(first, count, region.cell_runs, region.cells);
   std::vector<Index> face_first, face_count;
   face_first.reserve(3 * ny + 2), face_count.reserve(3 * ny + 2);
   auto add_run = [&](Index from, Index n) {
@@ -74,37 +78,41 @@ bool build_active_region(const Grid& grid, std::span<const CellId> occupied, int
     if (spans == 2 && from[1] <= to[0] + 1) to[0] = std::max(to[0], to[1]), spans = 1;
     for (int k = 0; k < spans; ++k) add_run(y_base + from[k] + nx * j, to[k] - from[k] + 1);
   }
-  write_runs(face_first, face_count, region.faces);
+  write_runs(face_first, face_count, region.face_runs, region.faces);
   return true;
 }
 
 namespace {
 
 template <class Field, class T>
-void fill(std::size_t size, const std::vector<Index>* ids, Field& field, T value) {
-  if (ids == nullptr || static_cast<std::size_t>(field.size()) != size) {
+void fill(std::size_t size, const std::vector<IdRun>* runs, Field& field, T value) {
+  if (runs == nullptr || static_cast<std::size_t>(field.size()) != size) {
     field.resize(size);
     std::fill(field.data(), field.data() + size, value);
     return;
   }
   auto* const out = field.data();
-  const Index* const id = ids->data();
-  parallel_for(ids->size(), [=](std::size_t k) { out[id[k]] = value; }, 32768);
+  parallel_for(runs->size(), [&](std::size_t r) {
+    std::fill(out + (*runs)[r].first, out + (*runs)[r].first + (*runs)[r].count, value);
+  }, 64);
 }
 
 }  // namespace
 
 void fill_faces(const Grid& grid, const ActiveRegion* region, FaceField& field, double value) {
-  fill(static_cast<std::size_t>(grid.num_faces()), region ? &region->faces : nullptr, field, value);
+  fill(static_cast<std::size_t>(grid.num_faces()), region ? &region->face_runs : nullptr, field,
+       value);
 }
 
 void fill_faces(const Grid& grid, const ActiveRegion* region, std::vector<std::uint8_t>& field,
                 std::uint8_t value) {
-  fill(static_cast<std::size_t>(grid.num_faces()), region ? &region->faces : nullptr, field, value);
+  fill(static_cast<std::size_t>(grid.num_faces()), region ? &region->face_runs : nullptr, field,
+       value);
 }
 
 void fill_cells(const Grid& grid, const ActiveRegion* region, CellField& field, double value) {
-  fill(static_cast<std::size_t>(grid.num_cells()), region ? &region->cells : nullptr, field, value);
+  fill(static_cast<std::size_t>(grid.num_cells()), region ? &region->cell_runs : nullptr, field,
+       value);
 }
 
 }  // namespace tide

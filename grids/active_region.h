@@ -19,9 +19,16 @@
 
 namespace tide {
 
+// Ids first, first + 1, ..., first + count - 1.
+struct IdRun {
+  Index first = 0, count = 0;
+};
+
 struct ActiveRegion {
   std::vector<CellId> cells;  // increasing id
   std::vector<FaceId> faces;  // increasing id: every face of those cells
+  // The same ids as runs, in increasing id (on the MAC grid each within one row of its lattice)
+  std::vector<IdRun> cell_runs, face_runs;
 };
 
 // The cells within `rings` cells (along each axis) of an occupied cell, and their faces, into

@@ -13,7 +13,9 @@ int active_region_rings(int extrapolation_layers) {
 const ActiveRegion* enter_active_region(const Grid& grid, const SolidGeometry& solids,
                                         const LiquidSurfaceParams& surface, int rings,
                                         RegionFields which, SimState& s) {
-  ActiveRegion next;
+  // Built into the spare region's storage, which then swaps with the last scratch region: the
+  // lists keep their capacity from substep to substep (no allocation, no page faults).
+  ActiveRegion& next = s.spare_region;
   if (!build_active_region(grid, s.bins.occupied, rings, next)) {
     forget_active_region(s);
     return nullptr;
@@ -34,9 +36,13 @@ const ActiveRegion* enter_active_region(const Grid& grid, const SolidGeometry& s
     for (const NearSolidFace& n : solids.near_solid_faces) s.solid_faces_written.push_back(n.face);
     for (const NearSolidFace& n : solids.collider_interior_faces)
       s.solid_faces_written.push_back(n.face);
-    s.velocity_region = next;
+    if (s.velocity_region)
+      *s.velocity_region = next;  // (a copy into the lists it has)
+    else
+      s.velocity_region = next;
   }
-  s.scratch_region = std::move(next);
+  if (!s.scratch_region) s.scratch_region.emplace();
+  std::swap(*s.scratch_region, next);
   return &*s.scratch_region;
 }
 

@@ -29,25 +29,28 @@ auto neighbor_walker(const G& grid) {
     return ListedNeighbors<G>{grid};
 }
 
-// One row of a face lattice: q[i] = 1 where v[i] is invalid and a neighbour in the row, or the
-// face below or above it, is valid (below/above: the adjacent rows, or zeros at the lattice's
-// edge). Restrict: the rows never overlap q, which lets the compiler vectorise the loop.
-inline void mark_row(const std::uint8_t* __restrict v, const std::uint8_t* __restrict below,
-                     const std::uint8_t* __restrict above, std::uint8_t* __restrict q, Index sx) {
-  if (sx == 1) {
-    q[0] = static_cast<std::uint8_t>((v[0] ^ 1) & (below[0] | above[0]));
-    return;
-  }
-  q[0] = static_cast<std::uint8_t>((v[0] ^ 1) & (v[1] | below[0] | above[0]));
-  for (Index i = 1; i + 1 < sx; ++i)
+// Faces [i0, i1) of one row of a face lattice (sx faces): q[i] = 1 where v[i] is invalid and a
+// neighbour in the row, or the face below or above it, is valid (below/above: the adjacent
+// rows, or zeros at the lattice's edge). Restrict: the rows never overlap q, which lets the
+// compiler vectorise the inner loop; the row's ends, which lack a neighbour, are done apart.
+inline void mark_run(const std::uint8_t* __restrict v, const std::uint8_t* __restrict below,
+                     const std::uint8_t* __restrict above, std::uint8_t* __restrict q, Index i0,
+                     Index i1, Index sx) {
+  auto at_end = [&](Index i) {
+    const std::uint8_t left = i > 0 ? v[i - 1] : 0, right = i + 1 < sx ? v[i + 1] : 0;
+    q[i] = static_cast<std::uint8_t>((v[i] ^ 1) & (left | right | below[i] | above[i]));
+  };
+  Index i = i0;
+  if (i < i1 && i == 0) at_end(i++);
+  const Index inner_end = std::min(i1, sx - 1);
+  for (; i < inner_end; ++i)
     q[i] = static_cast<std::uint8_t>((v[i] ^ 1) & (v[i - 1] | v[i + 1] | below[i] | above[i]));
-  q[sx - 1] =
-      static_cast<std::uint8_t>((v[sx - 1] ^ 1) & (v[sx - 2] | below[sx - 1] | above[sx - 1]));
+  for (; i < i1; ++i) at_end(i);
 }
 
 // queued[f] = 1 for every invalid face f with a valid neighbour (valid holds 0 or 1). The
 // neighbour relation is symmetric, so this is what marking every valid face's invalid
-// neighbours gives. On a MAC grid it is mark_row over each face lattice's rows (on the water
+// neighbours gives. On a MAC grid it is mark_run over each face lattice's rows (on the water
 // drop's 80,400 faces: 10 us, against 83 us marking from each valid face); elsewhere the marks
 // come from the valid faces' neighbour lists.
 template <class G>
@@ -60,8 +63,8 @@ void mark_first_front(const G& grid, const std::uint8_t* valid, std::uint8_t* qu
       auto row = [&, base = base, sx = sx, sy = sy](std::size_t r) {
         const Index j = static_cast<Index>(r);
         const std::uint8_t* const v = valid + base + j * sx;
-        mark_row(v, j > 0 ? v - sx : zeros.data(), j + 1 < sy ? v + sx : zeros.data(),
-                 queued + base + j * sx, sx);
+        mark_run(v, j > 0 ? v - sx : zeros.data(), j + 1 < sy ? v + sx : zeros.data(),
+                 queued + base + j * sx, 0, sx, sx);
       };
       parallel_for(static_cast<std::size_t>(sy), row, 16);
     }
@@ -76,10 +79,42 @@ void mark_first_front(const G& grid, const std::uint8_t* valid, std::uint8_t* qu
 }
 
 // The first front: the invalid faces with a valid neighbour, in increasing id. With a region
-// (which holds them) its faces are tested one by one; without, marked lattice row by row.
+// (which holds them) its faces are tested: on a MAC grid run by run along the lattice rows (a
+// run lies in one row; its neighbours are the faces beside it and those of the rows below and
+// above), elsewhere one by one through the neighbour lists; without a region, marked lattice
+// row by row.
 template <class G, class Walker>
 std::vector<FaceId> first_front(const G& grid, const ActiveRegion* region, const Walker& walker,
                                 const std::uint8_t* valid) {
+  if constexpr (std::is_same_v<G, MacGrid>) {
+    if (region != nullptr) {
+      // Marks in a byte per face kept at 0 between calls (the runs' marks are cleared after
+      // their collection), so that nothing here is a pass over the whole grid.
+      thread_local std::vector<std::uint8_t> marks;
+      if (marks.size() != static_cast<std::size_t>(grid.num_faces()))
+        marks.assign(static_cast<std::size_t>(grid.num_faces()), 0);
+      const Index nx = grid.nx(), ny = grid.ny(), x_faces = grid.num_x_faces();
+      const std::vector<std::uint8_t> zeros(static_cast<std::size_t>(nx) + 1, 0);
+      const std::vector<IdRun>& runs = region->face_runs;
+      std::uint8_t* const q = marks.data();
+      parallel_for(runs.size(), [&](std::size_t r) {
+        // A run lies in one row of its lattice (x-faces: ny rows of nx + 1; y-faces: ny + 1 rows
+        // of nx).
+        const bool x = runs[r].first < x_faces;
+        const Index base = x ? 0 : x_faces, sx = x ? nx + 1 : nx, sy = x ? ny : ny + 1;
+        const Index j = (runs[r].first - base) / sx, i0 = (runs[r].first - base) % sx;
+        const std::uint8_t* const v = valid + base + j * sx;
+        mark_run(v, j > 0 ? v - sx : zeros.data(), j + 1 < sy ? v + sx : zeros.data(),
+                 q + base + j * sx, i0, i0 + runs[r].count, sx);
+      }, 16);
+      std::vector<FaceId> front = collect_ids(region->faces.size(), &region->faces,
+                                              [&](FaceId f) { return q[f] != 0; });
+      parallel_for(runs.size(), [&](std::size_t r) {
+        std::fill(q + runs[r].first, q + runs[r].first + runs[r].count, std::uint8_t{0});
+      }, 64);
+      return front;
+    }
+  }
   if (region == nullptr) {
     std::vector<std::uint8_t> queued(static_cast<std::size_t>(grid.num_faces()), 0);
     mark_first_front(grid, valid, queued.data());

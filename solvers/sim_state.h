@@ -45,6 +45,7 @@ struct SimState {
   // resume and on grids that work whole. face_velocity, face_weight and face_velocity_saved:
   // the last substep's; liquid_phi and face_valid: the last substep's or density correction's.
   std::optional<ActiveRegion> velocity_region, scratch_region;
+  ActiveRegion spare_region;  // storage the next region is built in (solvers/active_fields.cpp)
   // Faces the boundary stages wrote outside the region (those near solids, the colliders' inside)
   std::vector<FaceId> solid_faces_written;
   // The cells of the last pressure solve, where cell_pressure may be nonzero (none: anywhere).
