@@ -1,9 +1,10 @@
 #pragma once
 // The part of the grid a substep works on: the cells near the liquid and their faces. Work in
-// proportion to the liquid, not to the grid: a stage given a region reads and writes its fields
-// only there, and everywhere else the fields hold their background values (velocity and weight
-// 0, faces not valid, the level set's far value). The step keeps that true by resetting the
-// previous region before it works on the new one (solvers/flip_step.cpp).
+// proportion to the liquid, not to the grid: a stage given a region writes its fields only
+// there (what it reads beyond holds the background), and everywhere else the fields hold their
+// background values (velocity and weight 0, faces not valid, the level set's far value). The
+// step keeps that true by resetting the previous region before it works on the new one
+// (solvers/active_fields.h).
 //
 // A stage given no region (nullptr, the default of every stage function) works on the whole
 // grid, as the tests of single stages call them; grids without a lattice (the quadtree slot)
