@@ -218,7 +218,9 @@ std::uint64_t scene_fingerprint(const SceneConfig& config) {
   physics.time.frames = 0;
   physics.threads = 0;
   physics.output = OutputConfig{};
-  return xxhash64(resolved_scene_yaml(physics));
+  // Without the comments on what the rules give: they follow from the keys, and checkpoints
+  // written before they were added resume.
+  return xxhash64(resolved_scene_yaml(physics, false));
 }
 
 std::string encode_checkpoint(std::uint64_t scene, int frame, long substeps,

@@ -85,6 +85,13 @@ std::string format_double(double v) {
   return s;
 }
 
+// A number for a comment: 4 significant digits.
+std::string format_short(double v) {
+  std::array<char, 32> buf{};
+  std::snprintf(buf.data(), buf.size(), "%.4g", v);
+  return buf.data();
+}
+
 std::string format_vec2(const Vec2& v) {
   return "[" + format_double(v.x()) + ", " + format_double(v.y()) + "]";
 }
@@ -536,6 +543,9 @@ struct KeySpec {
   std::string doc;
   std::function<void(const Field&, SceneConfig&, ReadState&)> read;
   std::function<std::string(const SceneConfig&)> write;  // YAML text; a block list starts "\n"
+  // For a key whose value names a rule (0 = automatic): the value the rule gives for this
+  // config, which scene.yaml states in a comment after the key. Empty: none.
+  std::function<std::string(const SceneConfig&)> used = {};
 };
 
 const std::vector<std::string> kTransferNames(kTransferSchemeNames.begin(),  // TransferScheme order
@@ -908,7 +918,13 @@ std::vector<KeySpec> build_key_specs() {
                [](const Field& f, SceneConfig& c, ReadState&) {
                  c.step.extrapolation_layers = read_int(f, 0, "an integer >= 0");
                },
-               [](const SceneConfig& c) { return std::to_string(c.step.extrapolation_layers); }});
+               [](const SceneConfig& c) { return std::to_string(c.step.extrapolation_layers); },
+               [](const SceneConfig& c) {
+                 return c.step.extrapolation_layers > 0
+                            ? std::string()
+                            : std::to_string(extrapolation_layers_used(0, c.time.cfl)) +
+                                  " at cfl " + format_short(c.time.cfl);
+               }});
   s.push_back({"solver.surface.method", "one of: averaged, nearest", "-",
                "Liquid level set from the particles: averaged (Zhu & Bridson 2005, kernel radius "
                "2 cells) or nearest (the seed's distance to the nearest particle minus r).",
@@ -929,7 +945,15 @@ std::vector<KeySpec> build_key_specs() {
                      f, [](double v) { return v == 0.0 || (v >= 0.5 && v <= 2.0); },
                      "0 or a number in [0.5, 2] (cells)");
                },
-               [](const SceneConfig& c) { return format_double(c.step.surface.radius); }});
+               [](const SceneConfig& c) { return format_double(c.step.surface.radius); },
+               [](const SceneConfig& c) {
+                 return c.step.surface.radius > 0.0
+                            ? std::string()
+                            : format_short(c.step.surface.radius_cells()) + " for " +
+                                  (c.step.surface.method == SurfaceMethod::kAveraged
+                                       ? "averaged"
+                                       : "nearest");
+               }});
   s.push_back({"solver.density_correction.strength", "number in [0, 1]", "-",
                "Fraction of the particle density error removed once per frame by moving "
                "particles (Kugelstadt et al. 2021); 0 = off.",
@@ -1567,7 +1591,7 @@ SceneConfig parse_scene_config(const std::string& text, const std::filesystem::p
   return config;
 }
 
-std::string resolved_scene_yaml(const SceneConfig& config) {
+std::string resolved_scene_yaml(const SceneConfig& config, bool notes) {
   std::string out = "# Tide scene, fully resolved (defaults and overrides applied)";
   if (!config.source.empty()) out += "; read from " + config.source.string();
   out += "\n";
@@ -1597,7 +1621,12 @@ std::string resolved_scene_yaml(const SceneConfig& config) {
     } else {
       value = " " + value;
     }
-    out += indent + parts.back() + ":" + value + "\n";
+    out += indent + parts.back() + ":" + value;
+    if (notes && spec.used) {
+      const std::string used = spec.used(config);
+      if (!used.empty()) out += "  # used: " + used;
+    }
+    out += "\n";
   }
   return out;
 }

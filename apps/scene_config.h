@@ -62,8 +62,9 @@ SceneConfig parse_scene_config(const std::string& text, const std::filesystem::p
                                const std::vector<std::string>& override_origins = {});
 
 // The fully resolved config (defaults and overrides applied) as YAML that load_scene_config
-// accepts and that resolves to the same SceneConfig.
-std::string resolved_scene_yaml(const SceneConfig& config);
+// accepts and that resolves to the same SceneConfig. Where a key's value names a rule (0 =
+// automatic), a comment after it gives the value the rule gives, unless `notes` is false.
+std::string resolved_scene_yaml(const SceneConfig& config, bool notes = true);
 
 // Every key: path, type, unit, default, meaning. Printed by `tide run --schema`.
 std::string scene_schema_text();

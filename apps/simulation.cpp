@@ -64,9 +64,8 @@ Simulation::Simulation(const SceneConfig& config) : config_(config) {
 void Simulation::make_solvers() {
   pressure_solver_ = make_linear_solver(config_.step.pressure_solver);
   viscosity_solver_ = make_linear_solver(config_.step.viscosity_solver);
-  extrapolation_layers_ = config_.step.extrapolation_layers > 0
-                              ? config_.step.extrapolation_layers
-                              : static_cast<int>(std::ceil(config_.time.cfl)) + 2;
+  extrapolation_layers_ =
+      extrapolation_layers_used(config_.step.extrapolation_layers, config_.time.cfl);
   // The density correction is a correction, not a constraint: a loose tolerance is enough.
   LinearSolverConfig density_solver = config_.step.pressure_solver;
   density_solver.tolerance = std::max(density_solver.tolerance, 1e-2);

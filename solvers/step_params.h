@@ -2,6 +2,7 @@
 // Plain parameter structs of a simulation step. Defaults live here, not in the config parser.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <map>
 #include <optional>
@@ -96,7 +97,8 @@ struct StepParams {
   // matrix; Gibou et al. 2002 / Batty's 0.01).
   double min_surface_fraction = 0.01;
   LiquidSurfaceParams surface;
-  // Layers of faces the velocity is extrapolated into air; 0 = ceil(cfl) + 2.
+  // Layers of faces the velocity is extrapolated into air; 0 = ceil(cfl) + 2
+  // (extrapolation_layers_used).
   int extrapolation_layers = 0;
   // Fraction of the particle density error removed once per frame by the density correction
   // (solvers/density_correction.h); 0 turns it off.
@@ -119,5 +121,11 @@ struct TimeParams {
   double cfl = 1.0;       // max distance a particle travels per substep, in cells
   int max_substeps = 1000;  // per frame; more is a simulation failure
 };
+
+// The layers a step extrapolates: `layers`, or for 0 the cells a particle can travel in a
+// substep at this CFL number, rounded up, plus two.
+inline int extrapolation_layers_used(int layers, double cfl) {
+  return layers > 0 ? layers : static_cast<int>(std::ceil(cfl)) + 2;
+}
 
 }  // namespace tide

@@ -17,6 +17,7 @@
 
 #include "core/error.h"
 #include "solvers/linear_solver_registry.h"
+#include "solvers/step_params.h"
 
 namespace tide {
 namespace {
@@ -403,6 +404,35 @@ TEST_F(SceneConfigTest, ResolvedYamlOfDefaultsRoundTripsAndNamesEveryKey) {
                           "every:",
                           "particle_format:"})
     EXPECT_NE(yaml.find(key), std::string::npos) << key << " missing from\n" << yaml;
+}
+
+// A key whose 0 names a rule keeps the 0 (a rerun at another CFL number or surface method
+// follows the rule again) and says what the rule gave; a value given is stated alone.
+TEST_F(SceneConfigTest, ResolvedYamlSaysWhatTheAutomaticValuesCameTo) {
+  const auto line_of = [](const std::string& yaml, const std::string& key) {
+    const std::size_t at = yaml.find("\n    " + key + ":");
+    return at == std::string::npos ? std::string("(missing)")
+                                   : yaml.substr(at + 5, yaml.find('\n', at + 1) - at - 5);
+  };
+  const SceneConfig cfl5 = load_scene_config(write("time: {cfl: 5}\n"));
+  const std::string yaml = resolved_scene_yaml(cfl5);
+  EXPECT_EQ(line_of(yaml, "layers"), "layers: 0  # used: 7 at cfl 5");
+  EXPECT_EQ(line_of(yaml, "radius"), "radius: 0.0  # used: 1.2 for averaged");
+  EXPECT_EQ(line_of(resolved_scene_yaml(cfl5, false), "layers"), "layers: 0");
+  EXPECT_EQ(line_of(resolved_scene_yaml(cfl5, false), "radius"), "radius: 0.0");
+  // What a run uses: ceil(2.5) + 2.
+  EXPECT_EQ(extrapolation_layers_used(0, 2.5), 5);
+  EXPECT_EQ(extrapolation_layers_used(3, 2.5), 3);
+
+  const SceneConfig nearest = load_scene_config(write("solver: {surface: {method: nearest}}\n"));
+  EXPECT_EQ(line_of(resolved_scene_yaml(nearest), "radius"),
+            "radius: 0.0  # used: 0.8485 for nearest");
+  const SceneConfig given = load_scene_config(
+      write("solver: {extrapolation: {layers: 4}, surface: {radius: 1.5}}\n"));
+  EXPECT_EQ(line_of(resolved_scene_yaml(given), "layers"), "layers: 4");
+  EXPECT_EQ(line_of(resolved_scene_yaml(given), "radius"), "radius: 1.5");
+  // The comments change nothing that is read back.
+  expect_same_config(load_scene_config(write(yaml, "resolved.yaml")), cfl5);
 }
 
 TEST_F(SceneConfigTest, SchemaTextDocumentsEveryKeyAndTheShapeSyntax) {
