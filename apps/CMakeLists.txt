@@ -11,6 +11,7 @@ add_library(tide_app
   run_scene.cpp
   thread_choice.cpp
   bench.cpp
+  json_text.cpp
   bench_solvers.cpp
   system_capture.cpp
   raster.cpp

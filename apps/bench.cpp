@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include <tuple>
 #include <utility>
 
+#include "apps/json_text.h"
 #include "apps/output_files.h"
 #include "apps/simulation.h"
 #include "core/error.h"
@@ -86,34 +86,6 @@ void warm_up(const SceneConfig& config, int threads) {
   SceneConfig warm = config;
   warm.time.frames = 1;
   bench_once(warm, threads);
-}
-
-// A JSON number: the shortest text that reads back as the same double (std::to_string printed
-// 9.4e-11 as 0.000000).
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::array<char, 32> text{};
-  const auto end = std::to_chars(text.data(), text.data() + text.size(), v).ptr;
-  return std::string(text.data(), end);
-}
-
-// A JSON string literal of `text` (a scene path may hold quotes, backslashes, controls; its
-// other bytes are copied, so a path that is not UTF-8 stays so).
-std::string json_string(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escape[8];
-      std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(c));
-      out += escape;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 double peak_rss_mib() {

@@ -68,6 +68,7 @@ tide_test_executable(tide_apps_tests
   apps/name_suggestion_test.cpp
   apps/find_program_test.cpp
   apps/stats_plot_test.cpp
+  apps/json_text_test.cpp
 )
 tide_test_executable(tide_scene_tests
   scenes/hydrostatic_test.cpp

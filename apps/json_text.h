@@ -1,0 +1,18 @@
+#pragma once
+// JSON values for the files tide writes (tide bench --json).
+
+#include <string>
+#include <string_view>
+
+namespace tide {
+
+// A JSON string literal of `text` (a scene path may hold quotes, backslashes, controls). JSON
+// text is Unicode: a byte that starts no well-formed UTF-8 sequence (a path in another
+// encoding) is written as U+FFFD, the replacement character.
+std::string json_string(std::string_view text);
+
+// A JSON number: the shortest text that reads back as the same double; null where it is not
+// finite (JSON has no infinity or NaN).
+std::string json_number(double v);
+
+}  // namespace tide
