@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -35,6 +36,78 @@ double twice_signed_area(const std::vector<Vec2>& v) {
     sum += v[j].x() * v[i].y() - v[i].x() * v[j].y();
   }
   return sum;
+}
+
+// (b - a) x (c - a): positive when c lies left of the line from a to b, 0 on it.
+double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+// Whether c, on the line through a and b, lies within the segment's box (so on the segment).
+bool within(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) &&
+         std::min(a.y(), b.y()) <= c.y() && c.y() <= std::max(a.y(), b.y());
+}
+
+// Whether the closed segments [p1, q1] and [p2, q2] share a point (a crossing or a touch).
+bool segments_meet(const Vec2& p1, const Vec2& q1, const Vec2& p2, const Vec2& q2) {
+  const double o1 = orient(p1, q1, p2), o2 = orient(p1, q1, q2);
+  const double o3 = orient(p2, q2, p1), o4 = orient(p2, q2, q1);
+  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+    return true;
+  return (o1 == 0 && within(p1, q1, p2)) || (o2 == 0 && within(p1, q1, q2)) ||
+         (o3 == 0 && within(p2, q2, p1)) || (o4 == 0 && within(p2, q2, q1));
+}
+
+// Whether every vertex lies on one line, relative to the polygon's extent (no area at all).
+bool all_collinear(const std::vector<Vec2>& v, double extent) {
+  std::size_t far = 0;
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if ((v[i] - v[0]).squaredNorm() > (v[far] - v[0]).squaredNorm()) far = i;
+  for (const Vec2& x : v)
+    if (std::abs(orient(v[0], v[far], x)) > 1e-12 * extent * extent) return false;
+  return true;
+}
+
+// The first two edges of a polygon that meet other than at the vertex adjacent edges share, as
+// their starting vertices (edge k runs from vertex k to the next one), or nullopt for a simple
+// polygon. A vertex repeated right after itself is one vertex (its zero-length edge is no
+// crossing). Adjacent edges meet wrongly when the second folds back along the first. The others
+// are tested pairwise among those whose x ranges overlap (edges sorted by their smallest x), so
+// the usual outline costs about n log n, not n^2.
+std::optional<std::pair<std::size_t, std::size_t>> first_crossing(const std::vector<Vec2>& v) {
+  std::vector<std::size_t> at;  // the vertices kept, as indices into v
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (at.empty() || v[i] != v[at.back()]) at.push_back(i);
+  while (at.size() > 1 && v[at.back()] == v[at.front()]) at.pop_back();
+  const std::size_t m = at.size();
+  if (m < 3) return std::nullopt;  // no area: the caller says so
+  const auto start = [&](std::size_t k) { return v[at[k]]; };
+  const auto end = [&](std::size_t k) { return v[at[(k + 1) % m]]; };
+  for (std::size_t k = 0; k < m; ++k) {
+    const Vec2 a = start(k), b = end(k), c = end((k + 1) % m);
+    if (orient(a, b, c) == 0 && (c - b).dot(a - b) > 0) return std::pair(at[k], at[(k + 1) % m]);
+  }
+  if (m == 3) return std::nullopt;  // every pair of edges is adjacent
+  std::vector<std::size_t> by_x(m);
+  for (std::size_t k = 0; k < m; ++k) by_x[k] = k;
+  const auto min_x = [&](std::size_t k) { return std::min(start(k).x(), end(k).x()); };
+  const auto max_x = [&](std::size_t k) { return std::max(start(k).x(), end(k).x()); };
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t i, std::size_t j) {
+    return min_x(i) < min_x(j) || (min_x(i) == min_x(j) && i < j);
+  });
+  std::optional<std::pair<std::size_t, std::size_t>> first;
+  for (std::size_t a = 0; a < m; ++a) {
+    const std::size_t i = by_x[a];
+    for (std::size_t b = a + 1; b < m && min_x(by_x[b]) <= max_x(i); ++b) {
+      const std::size_t j = by_x[b];
+      if ((i + 1) % m == j || (j + 1) % m == i) continue;  // adjacent: tested above
+      if (!segments_meet(start(i), end(i), start(j), end(j))) continue;
+      const std::pair pair(at[std::min(i, j)], at[std::max(i, j)]);
+      if (!first || pair < *first) first = pair;
+    }
+  }
+  return first;
 }
 
 }  // namespace
@@ -86,8 +159,21 @@ Shape Shape::polygon(std::vector<Vec2> vertices) {
     hi = hi.cwiseMax(vertices[i]);
   }
   // Zero area relative to the polygon's own scale, so that collinear vertices are rejected
-  // whatever the units, while a genuinely thin polygon still passes.
+  // whatever the units, while a genuinely thin polygon still passes. A figure eight has zero
+  // area too: it is refused as what it is, not simple.
   const double extent = (hi - lo).maxCoeff();
+  if (!(extent > 0.0) || all_collinear(vertices, extent)) {
+    throw InputError("polygon: vertices enclose zero area (collinear or repeated points)");
+  }
+  if (const auto crossing = first_crossing(vertices)) {
+    const auto edge = [&](std::size_t k) {
+      return "the edge from vertex " + std::to_string(k) + " " + format_vec(vertices[k]);
+    };
+    throw InputError("polygon: not simple: " + edge(crossing->first) + " and " +
+                     edge(crossing->second) +
+                     " cross or touch (the vertices must trace the outline once, without "
+                     "crossing itself)");
+  }
   const double area2 = std::abs(twice_signed_area(vertices));
   if (!(area2 > 1e-12 * extent * extent)) {
     throw InputError("polygon: vertices enclose zero area (collinear or repeated points)");

@@ -317,6 +317,80 @@ TEST(Shape, PolygonFactoryRejectsTooFewVerticesAndZeroArea) {
   EXPECT_NO_THROW(Shape::polygon({{0.0, 0.0}, {1e-6, 0.0}, {0.0, 1e-6}}));
 }
 
+// What the polygon factory says is wrong, or "" when it takes the vertices.
+std::string polygon_error(const std::vector<Vec2>& vertices) {
+  try {
+    Shape::polygon(vertices);
+    return "";
+  } catch (const InputError& e) {
+    return e.what();
+  }
+}
+
+TEST(Shape, PolygonFactoryRejectsOutlinesThatCrossOrTouchThemselves) {
+  // A symmetric figure eight (zero area) and a lopsided one (the two triangles of a user's
+  // file, which the even-odd fill had taken).
+  EXPECT_NE(polygon_error({{0, 0}, {1, 1}, {1, 0}, {0, 1}}).find("not simple"), std::string::npos);
+  const std::string lopsided = polygon_error({{0.6, 0}, {0.95, 0.3}, {0.95, 0}, {0.6, 0.1}});
+  EXPECT_NE(lopsided.find("polygon: not simple: the edge from vertex 0 [0.6, 0] and the edge "
+                          "from vertex 2 [0.95, 0] cross or touch"),
+            std::string::npos)
+      << lopsided;
+  // An edge that folds back along the one before it, a vertex the outline passes twice, and a
+  // vertex on another edge.
+  EXPECT_NE(polygon_error({{0, 0}, {2, 0}, {2, 2}, {2, 1}}).find("not simple"), std::string::npos);
+  EXPECT_NE(polygon_error({{0, 0}, {2, 0}, {1, 1}, {2, 2}, {0, 2}, {1, 1}}).find("not simple"),
+            std::string::npos);
+  EXPECT_NE(polygon_error({{0, 0}, {2, 0}, {2, 2}, {1, 0}, {0, 2}}).find("not simple"),
+            std::string::npos);
+  // Collinear vertices are still a zero area, also when there are four of them.
+  EXPECT_NE(polygon_error({{0, 0}, {1, 0}, {2, 0}, {3, 0}}).find("zero area"), std::string::npos);
+  // Simple outlines pass: concave, with collinear vertices along an edge, with a vertex repeated
+  // right after itself (or the first repeated at the end), in either orientation.
+  EXPECT_EQ(polygon_error({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}), "");
+  EXPECT_EQ(polygon_error({{0, 0}, {1, 0}, {2, 0}, {2, 1}, {0, 1}}), "");
+  EXPECT_EQ(polygon_error({{0, 0}, {1, 0}, {1, 0}, {0, 1}, {0, 0}}), "");
+  EXPECT_EQ(polygon_error({{0, 1}, {1, 0}, {0, 0}}), "");
+}
+
+// Random vertices against a brute force over every pair of edges (the parameters of the
+// crossing point, not orientations); and star-shaped outlines, simple by construction, with up
+// to 400 vertices.
+TEST(Shape, PolygonSimplicityAgreesWithABruteForceOverEveryPairOfEdges) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int crossing = 0, simple = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int n = 4 + trial % 6;
+    std::vector<Vec2> v(n);
+    for (Vec2& x : v) x = Vec2(unit(rng), unit(rng));
+    bool crosses = false;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        if (j == i + 1 || (i == 0 && j == n - 1)) continue;
+        const Vec2 p = v[i], r = v[(i + 1) % n] - p, q = v[j], s = v[(j + 1) % n] - q;
+        const double d = r.x() * s.y() - r.y() * s.x();
+        const Vec2 w = q - p;
+        const double t = (w.x() * s.y() - w.y() * s.x()) / d;
+        const double u = (w.x() * r.y() - w.y() * r.x()) / d;
+        crosses = crosses || (t >= 0 && t <= 1 && u >= 0 && u <= 1);
+      }
+    (crosses ? crossing : simple) += 1;
+    const std::string error = polygon_error(v);
+    EXPECT_EQ(error.find("not simple") != std::string::npos, crosses) << trial << ": " << error;
+  }
+  EXPECT_GT(crossing, 1000);
+  EXPECT_GT(simple, 500);
+  for (const int n : {3, 5, 17, 100, 400}) {
+    std::vector<Vec2> v;
+    for (int k = 0; k < n; ++k) {
+      const double angle = 2.0 * M_PI * (k + 0.9 * unit(rng)) / n, radius = 0.2 + unit(rng);
+      v.emplace_back(radius * std::cos(angle), radius * std::sin(angle));
+    }
+    EXPECT_EQ(polygon_error(v), "") << n;
+  }
+}
+
 TEST(Shape, CombinationFactoriesRejectTooFewParts) {
   const Shape a = Shape::circle({0.0, 0.0}, 1.0);
   EXPECT_THROW(Shape::union_of({}), InputError);
