@@ -594,7 +594,9 @@ Collider read_collider_entry(const Field& f, ShapeBudget& budget) {
     if (!pf.node.IsSequence() || pf.node.size() < 2) pf.fail("got " + describe(pf.node), expected);
     for (std::size_t i = 0; i < pf.node.size(); ++i) {
       const Field kf = pf.element(i);
-      if (!kf.node.IsSequence() || kf.node.size() != 4) kf.fail("got " + describe(kf.node), expected);
+      if (!kf.node.IsSequence() || kf.node.size() != 4)
+        kf.fail("got " + describe(kf.node),
+                "a keyframe of 4 numbers [t, dx, dy, angle] (s, m, m, rad)");
       Keyframe k{read_number(kf.element(0)), Vec2(read_number(kf.element(1)), read_number(kf.element(2))),
                  read_number(kf.element(3))};
       if (!c.motion.path.empty() && !(k.time > c.motion.path.back().time))
@@ -606,6 +608,22 @@ Collider read_collider_entry(const Field& f, ShapeBudget& budget) {
     if (x.count("velocity") || x.count("angular_velocity"))
       pf.fail("path given together with velocity or angular_velocity",
               "either a path or velocity/angular_velocity, not both");
+  }
+  // A turning collider turns about rotation_center, which no default could guess (the domain
+  // origin, the old default, swung a bar spinning in place about the corner).
+  if (!x.count("rotation_center")) {
+    const ColliderMotion& m = c.motion;
+    if (m.angular_velocity != 0.0)
+      x.at("angular_velocity")
+          .fail("angular_velocity " + format_double(m.angular_velocity) +
+                    " without rotation_center",
+                "rotation_center: [x, y] (m) beside it, the point the collider turns about");
+    for (std::size_t i = 0; i < m.path.size(); ++i)
+      if (m.path[i].angle != 0.0)
+        x.at("path").element(i).element(3).fail(
+            "a path that turns (angle " + format_double(m.path[i].angle) +
+                " rad) without rotation_center",
+            "rotation_center: [x, y] (m) beside it, the point the collider turns about");
   }
   if (x.count("friction")) c.material.friction = read_friction(x.at("friction"));
   if (x.count("slip")) {
@@ -1541,6 +1559,23 @@ void apply_override(const std::string& text, const std::string& where, YAML::Nod
   sources.overrides.emplace_back(key, where);
 }
 
+// YAML indents with spaces only, and yaml-cpp's message for a tab there ("end of map not
+// found") does not say so: the first line up to the error's that indents with a tab, as a hint.
+std::string tab_indent_hint(const std::string& text, const YAML::Mark& mark) {
+  int line = 0;  // 0-based, as YAML::Mark counts
+  for (std::size_t start = 0; start <= text.size() && (mark.is_null() || line <= mark.line);
+       ++line) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::size_t indent_end = text.find_first_not_of(' ', start);
+    const std::size_t content = text.find_first_not_of(" \t\r", start);
+    if (indent_end < end && text[indent_end] == '\t' && content < end)
+      return " (line " + std::to_string(line + 1) +
+             " indents with a tab; YAML indents with spaces only)";
+    start = end + 1;
+  }
+  return "";
+}
+
 }  // namespace
 
 SceneConfig load_scene_config(const std::filesystem::path& file,
@@ -1557,7 +1592,7 @@ SceneConfig parse_scene_config(const std::string& text, const std::filesystem::p
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    sources.fail(e.mark, "", "malformed YAML: " + e.msg);
+    sources.fail(e.mark, "", "malformed YAML: " + e.msg + tab_indent_hint(text, e.mark));
   }
   const Field root_field{root, root.Mark(), "(top level)", &sources};
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);  // an empty file: all defaults
@@ -1676,7 +1711,8 @@ std::string scene_schema_text() {
       << "  Beside the shape key of a colliders entry (whole entries only, not parts):\n"
          "    velocity: [u, v]          linear velocity [m/s], default [0, 0] (static)\n"
          "    angular_velocity: w       [rad/s], counterclockwise, about rotation_center\n"
-         "    rotation_center: [x, y]   [m], where the shape is written; moves with it\n"
+         "    rotation_center: [x, y]   [m], where the shape is written; moves with it;\n"
+         "                              required when the collider turns\n"
          "    path: [[t, dx, dy, angle], ...]  keyframes (s, m, m, rad), t increasing, >= 2:\n"
          "                              offset and angle linear in between, held outside;\n"
          "                              instead of velocity / angular_velocity\n"

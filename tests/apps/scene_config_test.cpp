@@ -338,7 +338,7 @@ colliders:
       - { difference: [ { circle: { center: [0.3, 0.3], radius: 0.2 } }, { box: { min: [0.25, 0.25], max: [0.35, 0.35] }, invert: true } ] }
       - { intersection: [ { box: { min: [0.0, 0.0], max: [1.0, 1.0] } }, { circle: { center: [1.0, 1.0], radius: 0.5 }, invert: true } ], invert: true }
   - { box: { min: [0.2, 0.2], max: [0.3, 0.25] }, velocity: [0.5, -0.25], angular_velocity: 1.5, rotation_center: [0.25, 0.225], friction: 0.3, slip: free }
-  - { circle: { center: [0.6, 0.6], radius: 0.04 }, path: [[0, 0, 0, 0], [0.5, 0.1, 0.0, 0.7], [1.25, -0.1, 0.05, -0.7]], slip: no }
+  - { circle: { center: [0.6, 0.6], radius: 0.04 }, path: [[0, 0, 0, 0], [0.5, 0.1, 0.0, 0.7], [1.25, -0.1, 0.05, -0.7]], rotation_center: [0.6, 0.6], slip: no }
 sources:
   - { box: { min: [0.1, 0.7], max: [0.2, 0.8] }, velocity: [1.0, 0.0], rate: 0.0125 }
   - { circle: { center: [0.5, 0.7], radius: 0.05 }, velocity: [0.0, -1.5], keep_full: true }
@@ -494,6 +494,16 @@ TEST_F(SceneConfigTest, MalformedYaml) {
   EXPECT_EQ(message.rfind(file.string() + ":", 0), 0u) << message;
   EXPECT_NE(message.find("malformed YAML"), std::string::npos) << message;
   EXPECT_NE(message.find(":3:"), std::string::npos) << message;  // where yaml-cpp notices it
+  EXPECT_EQ(message.find("tab"), std::string::npos) << message;
+  // A tab in the indentation: yaml-cpp's message does not say so, the hint does (and a blank
+  // line of tabs before it is no indentation).
+  const std::string tabbed = error_of(write(
+      "time: {frames: 5}\n\t\nfluid_regions:\n  - box: {min: [0, 0], max: [0.5, 0.5]}\n"
+      "\tvelocity: [1, 0]\n"));
+  EXPECT_NE(tabbed.find("malformed YAML"), std::string::npos) << tabbed;
+  EXPECT_NE(tabbed.find("(line 5 indents with a tab; YAML indents with spaces only)"),
+            std::string::npos)
+      << tabbed;
 }
 
 TEST_F(SceneConfigTest, TopLevelMustBeAMap) {
@@ -662,6 +672,16 @@ TEST_F(SceneConfigTest, BadShapes) {
                3, "colliders[0].path", "either a path or velocity");
   expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, path: [[0, 0, 0, 0], [0, 1, 0, 0]]}\n",
                2, "colliders[0].path[1][0]", "strictly increasing");
+  expect_error("colliders:\n  - polygon: {vertices: [[0.6, 0], [0.95, 0.3], [0.95, 0], [0.6, 0.1]]}\n",
+               2, "colliders[0].polygon", "not simple: the edge from vertex 0");
+  // A keyframe of the wrong length is named as such; a turning collider needs its centre.
+  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, path: [[0, 0, 0], [1, 1, 0]]}\n",
+               2, "colliders[0].path[0]", "a keyframe of 4 numbers [t, dx, dy, angle]");
+  expect_error("colliders:\n  - {box: {min: [0.4, 0.4], max: [0.6, 0.5]}, angular_velocity: 1.0}\n",
+               2, "colliders[0].angular_velocity", "rotation_center: [x, y] (m) beside it");
+  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5},\n"
+               "     path: [[0, 0, 0, 0], [1, 0, 0, 0], [2, 0, 0, 0.5]]}\n",
+               3, "colliders[0].path[2][3]", "the point the collider turns about");
   expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, slip: partial}\n", 2,
                "colliders[0].slip", "expected one of: free, no");
   expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, slip: wall_law}\n", 2,
