@@ -345,11 +345,13 @@ void write_csv(const std::filesystem::path& file, const std::vector<Row>& rows,
     const Row& r = rows[i];
     const CaseSettings& s = r.settings;
     // The blend applies to flip only; pic and apic rows read 0, as the scene keys require.
-    out << r.id << ',' << r.case_name << ',' << r.sweep << ',' << s.resolution << ',' << s.transfer << ','
-        << (blends(s.transfer) ? s.flip_ratio : 0.0) << ',' << s.pressure_solver << ',' << s.tolerance << ',' << s.min_surface_fraction << ',' << s.cfl << ','
-        << s.threads << ',' << s.seeding << ',' << (s.advection_reflection ? 1 : 0) << ','
-        << overrides_label(s) << ',' << fmt(r.run.wall_seconds) << ',' << r.run.substeps
-        << ',' << r.run.pressure_iterations << ',' << fmt(r.run.error) << ',' << (front[i] ? 1 : 0);
+    out << r.id << ',' << r.case_name << ',' << r.sweep << ',' << s.resolution << ','
+        << s.transfer << ',' << (blends(s.transfer) ? s.flip_ratio : 0.0) << ','
+        << s.pressure_solver << ',' << s.tolerance << ',' << s.min_surface_fraction << ','
+        << s.cfl << ',' << s.threads << ',' << s.seeding << ','
+        << (s.advection_reflection ? 1 : 0) << ',' << overrides_label(s) << ','
+        << fmt(r.run.wall_seconds) << ',' << r.run.substeps << ',' << r.run.pressure_iterations
+        << ',' << fmt(r.run.error) << ',' << (front[i] ? 1 : 0);
     for (const std::string& m : measures) {
       out << ',';
       for (const auto& [k, v] : r.run.measures)

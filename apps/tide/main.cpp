@@ -620,13 +620,14 @@ int main(int argc, char** argv) {
     }
     if (cmd == "grids") {
       // The names in one column, the registry's summary after them; a type registered as not
-      // complete is marked from its flag (grids/README.md), whatever its summary says.
+      // complete is marked from its flag (grids/README.md), whatever its summary says, before
+      // the summary (after it, the mark read as part of the summary's last words).
       std::size_t width = 0;
       for (std::string_view name : tide::grid_type_names()) width = std::max(width, name.size());
       for (std::string_view name : tide::grid_type_names())
         std::cout << name << std::string(width + 2 - name.size(), ' ')
-                  << tide::grid_type_summary(name)
-                  << (tide::grid_type_complete(name) ? "" : "; not implemented yet") << "\n";
+                  << (tide::grid_type_complete(name) ? "" : "(not implemented yet) ")
+                  << tide::grid_type_summary(name) << "\n";
       return 0;
     }
     throw InputError("unknown command '" + cmd + "' (see tide --help)");

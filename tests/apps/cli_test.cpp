@@ -405,6 +405,13 @@ TEST_F(CliTest, GridsSaysWhichTypesAreNotImplementedYet) {
     EXPECT_EQ(lines[k].find("not implemented yet") != std::string::npos,
               !tide::grid_type_complete(names[k]))
         << r.out;
+    // The mark comes before the summary, not as if it were the summary's last words.
+    if (!tide::grid_type_complete(names[k])) {
+      EXPECT_NE(lines[k].find("(not implemented yet) " +
+                              std::string(tide::grid_type_summary(names[k]))),
+                std::string::npos)
+          << r.out;
+    }
   }
   // Today's two: the MAC grid simulates, the quadtree is a slot.
   EXPECT_TRUE(tide::grid_type_complete("mac"));

@@ -427,8 +427,8 @@ TEST_F(SceneConfigTest, ResolvedYamlSaysWhatTheAutomaticValuesCameTo) {
   const SceneConfig nearest = load_scene_config(write("solver: {surface: {method: nearest}}\n"));
   EXPECT_EQ(line_of(resolved_scene_yaml(nearest), "radius"),
             "radius: 0.0  # used: 0.8485 for nearest");
-  const SceneConfig given = load_scene_config(
-      write("solver: {extrapolation: {layers: 4}, surface: {radius: 1.5}}\n"));
+  const SceneConfig given =
+      load_scene_config(write("solver: {extrapolation: {layers: 4}, surface: {radius: 1.5}}\n"));
   EXPECT_EQ(line_of(resolved_scene_yaml(given), "layers"), "layers: 4");
   EXPECT_EQ(line_of(resolved_scene_yaml(given), "radius"), "radius: 1.5");
   // The comments change nothing that is read back.
@@ -497,9 +497,9 @@ TEST_F(SceneConfigTest, MalformedYaml) {
   EXPECT_EQ(message.find("tab"), std::string::npos) << message;
   // A tab in the indentation: yaml-cpp's message does not say so, the hint does (and a blank
   // line of tabs before it is no indentation).
-  const std::string tabbed = error_of(write(
-      "time: {frames: 5}\n\t\nfluid_regions:\n  - box: {min: [0, 0], max: [0.5, 0.5]}\n"
-      "\tvelocity: [1, 0]\n"));
+  const std::string tabbed = error_of(
+      write("time: {frames: 5}\n\t\nfluid_regions:\n  - box: {min: [0, 0], max: [0.5, 0.5]}\n"
+            "\tvelocity: [1, 0]\n"));
   EXPECT_NE(tabbed.find("malformed YAML"), std::string::npos) << tabbed;
   EXPECT_NE(tabbed.find("(line 5 indents with a tab; YAML indents with spaces only)"),
             std::string::npos)
@@ -672,16 +672,19 @@ TEST_F(SceneConfigTest, BadShapes) {
                3, "colliders[0].path", "either a path or velocity");
   expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, path: [[0, 0, 0, 0], [0, 1, 0, 0]]}\n",
                2, "colliders[0].path[1][0]", "strictly increasing");
-  expect_error("colliders:\n  - polygon: {vertices: [[0.6, 0], [0.95, 0.3], [0.95, 0], [0.6, 0.1]]}\n",
-               2, "colliders[0].polygon", "not simple: the edge from vertex 0");
+  expect_error(
+      "colliders:\n  - polygon: {vertices: [[0.6, 0], [0.95, 0.3], [0.95, 0], [0.6, 0.1]]}\n", 2,
+      "colliders[0].polygon", "not simple: the edge from vertex 0");
   // A keyframe of the wrong length is named as such; a turning collider needs its centre.
-  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, path: [[0, 0, 0], [1, 1, 0]]}\n",
-               2, "colliders[0].path[0]", "a keyframe of 4 numbers [t, dx, dy, angle]");
+  expect_error(
+      "colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, path: [[0, 0, 0], [1, 1, 0]]}\n", 2,
+      "colliders[0].path[0]", "a keyframe of 4 numbers [t, dx, dy, angle]");
   expect_error("colliders:\n  - {box: {min: [0.4, 0.4], max: [0.6, 0.5]}, angular_velocity: 1.0}\n",
                2, "colliders[0].angular_velocity", "rotation_center: [x, y] (m) beside it");
-  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5},\n"
-               "     path: [[0, 0, 0, 0], [1, 0, 0, 0], [2, 0, 0, 0.5]]}\n",
-               3, "colliders[0].path[2][3]", "the point the collider turns about");
+  expect_error(
+      "colliders:\n  - {circle: {center: [1, 1], radius: 0.5},\n"
+      "     path: [[0, 0, 0, 0], [1, 0, 0, 0], [2, 0, 0, 0.5]]}\n",
+      3, "colliders[0].path[2][3]", "the point the collider turns about");
   expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, slip: partial}\n", 2,
                "colliders[0].slip", "expected one of: free, no");
   expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, slip: wall_law}\n", 2,
