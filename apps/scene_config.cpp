@@ -615,9 +615,9 @@ Collider read_collider_entry(const Field& f, ShapeBudget& budget) {
     const ColliderMotion& m = c.motion;
     if (m.angular_velocity != 0.0)
       x.at("angular_velocity")
-          .fail("angular_velocity " + format_double(m.angular_velocity) +
-                    " without rotation_center",
-                "rotation_center: [x, y] (m) beside it, the point the collider turns about");
+          .fail(
+              "angular_velocity " + format_double(m.angular_velocity) + " without rotation_center",
+              "rotation_center: [x, y] (m) beside it, the point the collider turns about");
     for (std::size_t i = 0; i < m.path.size(); ++i)
       if (m.path[i].angle != 0.0)
         x.at("path").element(i).element(3).fail(
@@ -968,9 +968,8 @@ std::vector<KeySpec> build_key_specs() {
                  return c.step.surface.radius > 0.0
                             ? std::string()
                             : format_short(c.step.surface.radius_cells()) + " for " +
-                                  (c.step.surface.method == SurfaceMethod::kAveraged
-                                       ? "averaged"
-                                       : "nearest");
+                                  (c.step.surface.method == SurfaceMethod::kAveraged ? "averaged"
+                                                                                     : "nearest");
                }});
   s.push_back({"solver.density_correction.strength", "number in [0, 1]", "-",
                "Fraction of the particle density error removed once per frame by moving "

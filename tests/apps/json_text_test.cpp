@@ -15,7 +15,8 @@ TEST(JsonString, EscapesQuotesBackslashesAndControls) {
   EXPECT_EQ(json_string(""), "\"\"");
   EXPECT_EQ(json_string("a/b c.yaml"), "\"a/b c.yaml\"");
   EXPECT_EQ(json_string("q\"d\\e"), "\"q\\\"d\\\\e\"");
-  EXPECT_EQ(json_string(std::string("t\tn\n\x01\x1f\x7f", 7)), "\"t\\u0009n\\u000a\\u0001\\u001f\x7f\"");
+  EXPECT_EQ(json_string(std::string("t\tn\n\x01\x1f\x7f", 7)),
+            "\"t\\u0009n\\u000a\\u0001\\u001f\x7f\"");
 }
 
 TEST(JsonString, KeepsWellFormedUtf8ByteForByte) {
