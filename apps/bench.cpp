@@ -103,6 +103,9 @@ void run_bench(const SceneConfig& config, const BenchOptions& options, std::ostr
     std::error_code ec;
     if (!file.has_filename() || std::filesystem::is_directory(file, ec))
       throw InputError("--json " + file.string() + ": a directory; expected a file name");
+    // is_directory of a file not written yet sets ec ("No such file or directory"): that is
+    // no error here, and left in ec it refused every bare file name (bench.json).
+    ec.clear();
     const std::filesystem::path dir = file.parent_path();
     if (!dir.empty()) std::filesystem::create_directories(dir, ec);
     if (ec || (!dir.empty() && !std::filesystem::is_directory(dir, ec)) ||

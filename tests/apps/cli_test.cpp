@@ -743,6 +743,12 @@ TEST_F(CliTest, BenchJsonEscapesThePathKeepsSmallNumbersAndChecksItsFileFirst) {
     expect_bad_input(r_dir, {"--json " + directory.string() + ": a directory; expected a file"});
   }
   EXPECT_FALSE(fs::exists(work_ / "new")) << "a refused --json makes no directory";
+  // A bare file name, as the README's example gives it, goes to the working directory (the
+  // unwritten file's is_directory error was once taken for the directory's).
+  const Result bare = tide({"bench", kDamBreak, "--threads", "1", "--frames", "1", "--set", kSmall,
+                            "--json", "bench.json"});
+  ASSERT_EQ(bare.status, 0) << bare.err;
+  EXPECT_TRUE(contains(read_all(work_ / "bench.json"), "\"runs\"")) << bare.out;
 }
 
 
