@@ -580,13 +580,27 @@ std::optional<double> read_friction(const Field& f) {
 // colliders[i]: a shape entry with motion and material keys.
 Collider read_collider_entry(const Field& f, ShapeBudget& budget) {
   EntryKeys x;
-  Collider c{read_shape_entry(f, {"velocity", "angular_velocity", "rotation_center", "path",
-                                  "friction", "slip"},
+  Collider c{read_shape_entry(f, {"velocity", "angular_velocity", "rotation_center",
+                                  "oscillation", "path", "friction", "slip"},
                               &x, 0, budget),
              ColliderMotion{}, BoundaryMaterial{}};
   if (x.count("velocity")) c.motion.velocity = read_vec2(x.at("velocity"));
   if (x.count("angular_velocity")) c.motion.angular_velocity = read_number(x.at("angular_velocity"));
   if (x.count("rotation_center")) c.motion.rotation_center = read_vec2(x.at("rotation_center"));
+  if (x.count("oscillation")) {
+    const Field& of = x.at("oscillation");
+    const std::string expected =
+        "a map {amplitude: [ax, ay], angle: a, period: T, phase: p} (m, rad, s, rad; period "
+        "required, the others 0 by default)";
+    const auto keys = read_map_keys(of, {"amplitude", "angle", "period", "phase"}, expected);
+    Oscillation o;
+    o.period = read_checked(required(keys, of, "period", expected),
+                            [](double v) { return v > 0.0; }, "a period > 0 [s]");
+    if (keys.count("amplitude")) o.amplitude = read_vec2(keys.at("amplitude"));
+    if (keys.count("angle")) o.angle = read_number(keys.at("angle"));
+    if (keys.count("phase")) o.phase = read_number(keys.at("phase"));
+    c.motion.oscillation = o;
+  }
   if (x.count("path")) {
     const Field& pf = x.at("path");
     const std::string expected = "a list of at least 2 keyframes [t, dx, dy, angle] (s, m, m, "
@@ -605,9 +619,9 @@ Collider read_collider_entry(const Field& f, ShapeBudget& budget) {
                            "strictly increasing keyframe times");
       c.motion.path.push_back(k);
     }
-    if (x.count("velocity") || x.count("angular_velocity"))
-      pf.fail("path given together with velocity or angular_velocity",
-              "either a path or velocity/angular_velocity, not both");
+    if (x.count("velocity") || x.count("angular_velocity") || x.count("oscillation"))
+      pf.fail("path given together with velocity, angular_velocity or oscillation",
+              "either a path or velocity/angular_velocity/oscillation, not both");
   }
   // A turning collider turns about rotation_center, which no default could guess (the domain
   // origin, the old default, swung a bar spinning in place about the corner).
@@ -618,6 +632,11 @@ Collider read_collider_entry(const Field& f, ShapeBudget& budget) {
           .fail(
               "angular_velocity " + format_double(m.angular_velocity) + " without rotation_center",
               "rotation_center: [x, y] (m) beside it, the point the collider turns about");
+    if (m.oscillation && m.oscillation->angle != 0.0)
+      x.at("oscillation")
+          .fail("an oscillation that turns (angle " + format_double(m.oscillation->angle) +
+                    " rad) without rotation_center",
+                "rotation_center: [x, y] (m) beside it, the point the collider turns about");
     for (std::size_t i = 0; i < m.path.size(); ++i)
       if (m.path[i].angle != 0.0)
         x.at("path").element(i).element(3).fail(
@@ -647,6 +666,10 @@ std::string collider_yaml(const Collider& c) {
   if (m.path.empty()) {
     entry += ", velocity: " + format_vec2(m.velocity) +
              ", angular_velocity: " + format_double(m.angular_velocity);
+    if (const std::optional<Oscillation>& o = m.oscillation)
+      entry += ", oscillation: {amplitude: " + format_vec2(o->amplitude) +
+               ", angle: " + format_double(o->angle) + ", period: " + format_double(o->period) +
+               ", phase: " + format_double(o->phase) + "}";
   } else {
     std::vector<std::string> keys;
     for (const Keyframe& k : m.path)
@@ -1102,7 +1125,8 @@ std::vector<KeySpec> build_key_specs() {
   s.push_back({"colliders", "list of shapes (+ motion, friction, slip)", "m, m/s, rad/s",
                "Solids besides the domain walls (invert: true makes a container). Static unless "
                "an entry moves: velocity [u, v] and angular_velocity w (counterclockwise) about "
-               "rotation_center [x, y], or a keyframed path [[t, dx, dy, angle], ...]; friction "
+               "rotation_center [x, y], plus an oscillation {amplitude, angle, period, phase}, "
+               "or a keyframed path [[t, dx, dy, angle], ...]; friction "
                "(default boundary.friction) and slip: free | no per collider (slip: no takes no "
                "friction).",
                [](const Field& f, SceneConfig& c, ReadState& st) {
@@ -1712,9 +1736,13 @@ std::string scene_schema_text() {
          "    angular_velocity: w       [rad/s], counterclockwise, about rotation_center\n"
          "    rotation_center: [x, y]   [m], where the shape is written; moves with it;\n"
          "                              required when the collider turns\n"
+         "    oscillation: {amplitude: [ax, ay], angle: a, period: T, phase: p}\n"
+         "                              (m, rad, s, rad) adds offset A sin(2 pi t / T + p)\n"
+         "                              and angle a sin(2 pi t / T + p); T required, the\n"
+         "                              others 0 by default\n"
          "    path: [[t, dx, dy, angle], ...]  keyframes (s, m, m, rad), t increasing, >= 2:\n"
          "                              offset and angle linear in between, held outside;\n"
-         "                              instead of velocity / angular_velocity\n"
+         "                              instead of velocity / angular_velocity / oscillation\n"
          "    friction: lambda          >= 0 or .inf; ~ (default) = boundary.friction\n"
          "    slip: free | no           free: the friction law; no: no-slip, without a\n"
          "                              friction (default free)\n"

@@ -1,6 +1,7 @@
 #include "core/collider.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tide {
 
@@ -11,6 +12,15 @@ RigidPose collider_pose(const ColliderMotion& m, double t) {
     pose.angle = m.angular_velocity * t;
     pose.velocity.velocity = m.velocity;
     pose.velocity.angular = m.angular_velocity;
+    if (m.oscillation) {
+      const Oscillation& o = *m.oscillation;
+      const double omega = 2.0 * M_PI / o.period, arg = omega * t + o.phase;
+      const double sin_arg = std::sin(arg), rate = omega * std::cos(arg);
+      pose.offset += o.amplitude * sin_arg;
+      pose.angle += o.angle * sin_arg;
+      pose.velocity.velocity += o.amplitude * rate;
+      pose.velocity.angular += o.angle * rate;
+    }
   } else {
     const std::vector<Keyframe>& k = m.path;
     if (t <= k.front().time || k.size() == 1) {

@@ -2,8 +2,10 @@
 // Colliders: a shape, how it moves, and what its surface does to the fluid sliding along it.
 //
 // Motion is rigid. Either prescribed velocities, constant in time: the shape translates at
-// `velocity` and turns at `angular_velocity` about `rotation_center` (which travels with it), or
-// a keyframed path: offset and angle given at increasing times and linear in between (held
+// `velocity` and turns at `angular_velocity` about `rotation_center` (which travels with it),
+// plus an optional oscillation (offset A sin(2 pi t / T + phase), angle theta sin(same): a
+// wave maker's paddle or a shaken tank, smooth where keyframes are piecewise linear); or a
+// keyframed path: offset and angle given at increasing times and linear in between (held
 // before the first and after the last keyframe). At time t the pose is (offset d(t), angle
 // a(t)) and a point x0 of the shape as written lands at
 //   x = c + R(a) (x0 - c) + d,       c = rotation_center,
@@ -38,14 +40,27 @@ struct Keyframe {
   double angle = 0.0;          // [rad], counterclockwise about rotation_center
 };
 
+// A sinusoidal motion: offset amplitude sin(omega t + phase), angle angle sin(omega t + phase),
+// omega = 2 pi / period. With phase 0 the shape starts where it is written, at its fastest.
+struct Oscillation {
+  Vec2 amplitude = Vec2::Zero();  // [m]
+  double angle = 0.0;             // [rad], counterclockwise about rotation_center
+  double period = 1.0;            // [s], > 0
+  double phase = 0.0;             // [rad]
+
+  bool moves() const { return amplitude != Vec2::Zero() || angle != 0.0; }
+};
+
 struct ColliderMotion {
   Vec2 velocity = Vec2::Zero();      // [m/s]
   double angular_velocity = 0.0;     // [rad/s], counterclockwise
   Vec2 rotation_center = Vec2::Zero();  // [m], where the shape is written (moves with it)
+  std::optional<Oscillation> oscillation;  // added to the constant velocities' motion
   std::vector<Keyframe> path;        // non-empty: the keyframed path (velocities must be 0)
 
   bool is_static() const {
-    return path.empty() && velocity == Vec2::Zero() && angular_velocity == 0.0;
+    return path.empty() && velocity == Vec2::Zero() && angular_velocity == 0.0 &&
+           !(oscillation && oscillation->moves());
   }
 };
 

@@ -13,7 +13,7 @@ for scene in ${SCENES:-channel_cylinder jet_fill paddle_tank wave_maker water_wh
     channel_cylinder|wave_maker) width=400; layout="[0][1]hstack[r0];[2][3]hstack[r1];[4][5]hstack[r2];[r0][r1][r2]vstack=inputs=3" ;;
     *) width=240; layout="[0][1][2]hstack=inputs=3[top];[3][4][5]hstack=inputs=3[bottom];[top][bottom]vstack" ;;
   esac
-  "$tide" run "configs/$scene.yaml" --out "$work/$scene" --threads 2 --particle-format none \
+  "$tide" run "configs/$scene.yaml" --out "$work/$scene" --force --threads 2 --particle-format none \
     --render png --set output.every="$fps" --set output.render_width="$width" \
     --set time.frames=$((5 * fps)) --quiet
   inputs=()

@@ -147,6 +147,13 @@ void expect_same_config(const SceneConfig& a, const SceneConfig& b) {
     const ColliderMotion& mb = b.colliders[i].motion;
     EXPECT_EQ(ma.velocity, mb.velocity);
     EXPECT_EQ(ma.angular_velocity, mb.angular_velocity);
+    ASSERT_EQ(ma.oscillation.has_value(), mb.oscillation.has_value());
+    if (ma.oscillation) {
+      EXPECT_EQ(ma.oscillation->amplitude, mb.oscillation->amplitude);
+      EXPECT_EQ(ma.oscillation->angle, mb.oscillation->angle);
+      EXPECT_EQ(ma.oscillation->period, mb.oscillation->period);
+      EXPECT_EQ(ma.oscillation->phase, mb.oscillation->phase);
+    }
     EXPECT_EQ(ma.rotation_center, mb.rotation_center);
     ASSERT_EQ(ma.path.size(), mb.path.size());
     for (std::size_t k = 0; k < ma.path.size(); ++k) {
@@ -339,6 +346,7 @@ colliders:
       - { intersection: [ { box: { min: [0.0, 0.0], max: [1.0, 1.0] } }, { circle: { center: [1.0, 1.0], radius: 0.5 }, invert: true } ], invert: true }
   - { box: { min: [0.2, 0.2], max: [0.3, 0.25] }, velocity: [0.5, -0.25], angular_velocity: 1.5, rotation_center: [0.25, 0.225], friction: 0.3, slip: free }
   - { circle: { center: [0.6, 0.6], radius: 0.04 }, path: [[0, 0, 0, 0], [0.5, 0.1, 0.0, 0.7], [1.25, -0.1, 0.05, -0.7]], rotation_center: [0.6, 0.6], slip: no }
+  - { box: { min: [0.15, 0.4], max: [0.18, 0.6] }, velocity: [0.01, 0.0], oscillation: { amplitude: [0.03, 0.0], angle: 0.1, period: 1.2, phase: 0.5 }, rotation_center: [0.165, 0.4] }
 sources:
   - { box: { min: [0.1, 0.7], max: [0.2, 0.8] }, velocity: [1.0, 0.0], rate: 0.0125 }
   - { circle: { center: [0.5, 0.7], radius: 0.05 }, velocity: [0.0, -1.5], keep_full: true }
@@ -350,10 +358,14 @@ output: { dir: "out/round trip: #1", every: 3, particle_format: none }
   // region entirely inside colliders is an error.)
   const SceneConfig first = load_scene_config(file);
   ASSERT_EQ(first.fluid_regions.size(), 6u);
-  ASSERT_EQ(first.colliders.size(), 6u);
+  ASSERT_EQ(first.colliders.size(), 7u);
   EXPECT_EQ(first.colliders[4].motion.angular_velocity, 1.5);
   EXPECT_EQ(first.colliders[5].motion.path.size(), 3u);
   EXPECT_EQ(first.colliders[5].material.slip, SlipCondition::kNo);
+  ASSERT_TRUE(first.colliders[6].motion.oscillation.has_value());
+  EXPECT_EQ(first.colliders[6].motion.oscillation->amplitude, Vec2(0.03, 0.0));
+  EXPECT_EQ(first.colliders[6].motion.oscillation->phase, 0.5);
+  EXPECT_FALSE(first.colliders[4].motion.oscillation.has_value());
   EXPECT_EQ(first.walls[kWallBottom].slip, SlipCondition::kWallLaw);
   EXPECT_EQ(first.step.sources.sources.size(), 2u);
   EXPECT_TRUE(first.step.sources.sources[1].keep_full);
@@ -675,6 +687,21 @@ TEST_F(SceneConfigTest, BadShapes) {
   expect_error(
       "colliders:\n  - polygon: {vertices: [[0.6, 0], [0.95, 0.3], [0.95, 0], [0.6, 0.1]]}\n", 2,
       "colliders[0].polygon", "not simple: the edge from vertex 0");
+  // An oscillation needs its period, a positive one, and known keys; not beside a path.
+  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, oscillation: {amplitude: [0.1, 0]}}\n",
+               2, "colliders[0].oscillation", "period required");
+  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5},\n"
+               "     oscillation: {amplitude: [0.1, 0], period: 0}}\n",
+               3, "colliders[0].oscillation.period", "a period > 0");
+  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5},\n"
+               "     oscillation: {amplitude: [0.1, 0], period: 1, frequency: 2}}\n",
+               3, "colliders[0].oscillation.frequency", "unknown key");
+  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, oscillation: {period: 1},\n"
+               "     path: [[0, 0, 0, 0], [1, 1, 0, 0]]}\n",
+               3, "colliders[0].path", "either a path or velocity/angular_velocity/oscillation");
+  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5},\n"
+               "     oscillation: {angle: 0.2, period: 1}}\n",
+               3, "colliders[0].oscillation", "the point the collider turns about");
   // A keyframe of the wrong length is named as such; a turning collider needs its centre.
   expect_error(
       "colliders:\n  - {circle: {center: [1, 1], radius: 0.5}, path: [[0, 0, 0], [1, 1, 0]]}\n", 2,

@@ -44,6 +44,41 @@ TEST(ColliderPose, KeyframedPathIsPiecewiseLinearAndHeldOutsideItsTimes) {
   EXPECT_EQ(after.velocity.velocity, Vec2(0, 0));
 }
 
+// The oscillation's pose against its formula, and its velocity against the centred difference
+// of the pose (the velocity is the pose's exact derivative), on top of constant velocities.
+TEST(ColliderPose, AnOscillationAddsASineMotionWhoseVelocityIsItsDerivative) {
+  ColliderMotion m;
+  m.velocity = Vec2(0.2, 0.0);
+  m.angular_velocity = -0.1;
+  m.rotation_center = Vec2(1.0, 0.5);
+  m.oscillation = Oscillation{.amplitude = Vec2(0.08, -0.02), .angle = 0.3, .period = 1.2,
+                              .phase = 0.4};
+  const double omega = 2.0 * M_PI / 1.2;
+  for (const double t : {0.0, 0.13, 0.6, 1.7, 5.05}) {
+    const RigidPose p = collider_pose(m, t);
+    const double s = std::sin(omega * t + 0.4);
+    EXPECT_NEAR((p.offset - (Vec2(0.2 * t, 0.0) + Vec2(0.08, -0.02) * s)).norm(), 0.0, 1e-15);
+    EXPECT_NEAR(p.angle, -0.1 * t + 0.3 * s, 1e-15);
+    const double dt = 1e-6;
+    const RigidPose before = collider_pose(m, t - dt), after = collider_pose(m, t + dt);
+    EXPECT_NEAR((p.velocity.velocity - (after.offset - before.offset) / (2 * dt)).norm(), 0.0,
+                1e-8)
+        << t;
+    EXPECT_NEAR(p.velocity.angular, (after.angle - before.angle) / (2 * dt), 1e-8) << t;
+    EXPECT_EQ(p.velocity.center, m.rotation_center + p.offset);
+  }
+  // With phase 0 it starts where it is written, at its fastest; it moves, so it is not static,
+  // and an oscillation of no amplitude and no angle is.
+  m = ColliderMotion{};
+  m.oscillation = Oscillation{.amplitude = Vec2(0.05, 0.0), .period = 2.0};
+  EXPECT_EQ(collider_pose(m, 0.0).offset, Vec2(0, 0));
+  EXPECT_NEAR(collider_pose(m, 0.0).velocity.velocity.x(), 0.05 * M_PI, 1e-15);
+  EXPECT_NEAR(collider_pose(m, 0.5).offset.x(), 0.05, 1e-15);
+  EXPECT_FALSE(m.is_static());
+  m.oscillation = Oscillation{.period = 2.0};
+  EXPECT_TRUE(m.is_static());
+}
+
 TEST(ShapeMoved, DistanceIsTheShapesDistanceAtThePulledBackPoint) {
   // A box turned by 90 degrees about (1, 0) and moved by (0, 1): the box [1, 2] x [0, 0.5]
   // becomes [0.5, 1] x [1, 2]; distances are exact (an isometry).
