@@ -123,13 +123,20 @@ FrameReport Simulation::advance_frame() {
                             std::to_string(config_.time.max_substeps) +
                             " substeps in the frame (raise time.max_substeps or time.cfl)");
     // A moving solid sets the pace too: it should not cross more than cfl cells per substep,
-    // at its speed now. The solids are where the last substep placed them, at this very time;
-    // only a restored checkpoint's (built at t = 0 with the scene) are placed again here, so
-    // that a resumed run paces its first substep as the uninterrupted one does.
+    // at the fastest it moves between now and the frame's end (the substep ends by then; at its
+    // speed now alone, an oscillation starting at rest at a turning point crossed five cells in
+    // one substep). The solids are where the last substep placed them, at this very time; only
+    // a restored checkpoint's (built at t = 0 with the scene) are placed again here, so that a
+    // resumed run paces its first substep as the uninterrupted one does.
     if (moving_solids_ && solids_.time != state_.time)
       solids_ = build_solid_geometry(*grid_, config_.colliders, config_.walls, state_.time);
-    double speed = moving_solids_ ? std::max(state_.cfl_speed, solids_.max_solid_speed(*grid_))
-                                  : state_.cfl_speed;
+    double speed = state_.cfl_speed;
+    if (moving_solids_) {
+      std::vector<RigidSpeedBound> bounds;
+      for (const Collider& c : config_.colliders)
+        bounds.push_back(collider_speed_bound(c.motion, state_.time, frame_end));
+      speed = std::max(speed, solids_.max_solid_speed(*grid_, bounds));
+    }
     // So does a source: the particles in it take its velocity during the substep, before any
     // grid velocity has seen them (a 10 m/s jet into an empty box otherwise made a first substep
     // of a whole frame, 8 cells, and its owed volume overflowed the source's capacity).

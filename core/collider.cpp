@@ -54,6 +54,29 @@ RigidPose collider_pose(const ColliderMotion& m, double t) {
   return pose;
 }
 
+RigidSpeedBound collider_speed_bound(const ColliderMotion& m, double t0, double t1) {
+  const RigidPose now = collider_pose(m, t0);
+  RigidSpeedBound bound{now.velocity.velocity.norm(), std::abs(now.velocity.angular)};
+  if (m.path.empty()) {
+    if (m.oscillation) {
+      const Oscillation& o = *m.oscillation;
+      const double omega = 2.0 * M_PI / o.period;
+      bound.linear = std::max(bound.linear, m.velocity.norm() + o.amplitude.norm() * omega);
+      bound.angular =
+          std::max(bound.angular, std::abs(m.angular_velocity) + std::abs(o.angle) * omega);
+    }
+    return bound;
+  }
+  const std::vector<Keyframe>& k = m.path;
+  for (std::size_t i = 0; i + 1 < k.size(); ++i) {
+    if (!(k[i].time < t1 && k[i + 1].time > t0)) continue;  // the segment is outside
+    const double span = k[i + 1].time - k[i].time;
+    bound.linear = std::max(bound.linear, (k[i + 1].offset - k[i].offset).norm() / span);
+    bound.angular = std::max(bound.angular, std::abs(k[i + 1].angle - k[i].angle) / span);
+  }
+  return bound;
+}
+
 Shape collider_shape_at(const Collider& c, double t) {
   if (c.motion.is_static()) return c.shape;
   const RigidPose pose = collider_pose(c.motion, t);

@@ -91,6 +91,20 @@ struct RigidPose {
 // that starts there.
 RigidPose collider_pose(const ColliderMotion& motion, double t);
 
+// Bounds over a time interval of a motion's speeds: `linear` of |d'(t)| (the rotation centre's
+// speed), `angular` of |a'(t)|.
+struct RigidSpeedBound {
+  double linear = 0.0;   // [m/s]
+  double angular = 0.0;  // [rad/s]
+};
+
+// The speeds `motion` can reach in [t0, t1] (t0 <= t1), at least those at t0: what paces a
+// substep that starts at t0 and ends by t1 (a substep paced by the speed at its start alone let
+// an oscillation that starts at a turning point, at rest, cross five cells in one step). An
+// oscillation counts at its peak, A omega and theta omega on top of the constant velocities;
+// a path, each segment that overlaps the interval.
+RigidSpeedBound collider_speed_bound(const ColliderMotion& motion, double t0, double t1);
+
 // The collider's shape where it is at time t.
 Shape collider_shape_at(const Collider& collider, double t);
 

@@ -23,14 +23,24 @@ double SolidGeometry::collider_distance(const Vec2& x, int* nearest) const {
 }
 
 double SolidGeometry::max_solid_speed(const Grid& grid) const {
+  std::vector<RigidSpeedBound> now;
+  for (const RigidVelocity& v : collider_velocity)
+    now.push_back({v.velocity.norm(), std::abs(v.angular)});
+  return max_solid_speed(grid, now);
+}
+
+double SolidGeometry::max_solid_speed(const Grid& grid,
+                                      const std::vector<RigidSpeedBound>& bounds) const {
   double speed = 0.0;
-  for (std::size_t k = 0; k < collider_velocity.size(); ++k) {
-    const RigidVelocity& v = collider_velocity[k];
+  for (std::size_t k = 0; k < collider_velocity.size() && k < bounds.size(); ++k) {
+    // The distance from the rotation centre to the collider's points does not change as both
+    // move rigidly: the corners of its bounds now bound it.
+    const Vec2 center = collider_velocity[k].center;
     const Box2 b = colliders[k].bounds().value_or(grid.domain());
     double reach = 0.0;
     for (const Vec2& corner : {b.min, b.max, Vec2(b.min.x(), b.max.y()), Vec2(b.max.x(), b.min.y())})
-      reach = std::max(reach, (corner - v.center).norm());
-    speed = std::max(speed, v.velocity.norm() + std::abs(v.angular) * reach);
+      reach = std::max(reach, (corner - center).norm());
+    speed = std::max(speed, bounds[k].linear + bounds[k].angular * reach);
   }
   return speed;
 }

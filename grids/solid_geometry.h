@@ -72,8 +72,11 @@ struct SolidGeometry {
   BoundaryMaterial material(int surface) const {
     return surface < static_cast<int>(materials.size()) ? materials[surface] : BoundaryMaterial{};
   }
-  // Largest speed of a moving solid over the domain's corners and its colliders' bounds [m/s].
+  // Largest speed of a moving solid over the domain's corners and its colliders' bounds [m/s],
+  // at `time`, or (second form) with each collider's speeds bounded by bounds[k] (one per
+  // collider, as collider_speed_bound gives them over an interval).
   double max_solid_speed(const Grid& grid) const;
+  double max_solid_speed(const Grid& grid, const std::vector<RigidSpeedBound>& bounds) const;
 };
 
 // Fraction of the segment between two samples of a signed distance that lies where phi > 0

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/collider.h"
 #include "core/particles.h"
@@ -77,6 +79,54 @@ TEST(ColliderPose, AnOscillationAddsASineMotionWhoseVelocityIsItsDerivative) {
   EXPECT_FALSE(m.is_static());
   m.oscillation = Oscillation{.period = 2.0};
   EXPECT_TRUE(m.is_static());
+}
+
+// Bounds over an interval against the largest speeds sampled in it (1,001 samples).
+TEST(ColliderSpeedBound, HoldsEverySpeedTheMotionReachesInTheInterval) {
+  auto sampled = [](const ColliderMotion& m, double t0, double t1) {
+    RigidSpeedBound most;
+    for (int k = 0; k <= 1000; ++k) {
+      const RigidPose p = collider_pose(m, t0 + (t1 - t0) * k / 1000.0);
+      most.linear = std::max(most.linear, p.velocity.velocity.norm());
+      most.angular = std::max(most.angular, std::abs(p.velocity.angular));
+    }
+    return most;
+  };
+  ColliderMotion constant;
+  constant.velocity = Vec2(0.3, -0.4);
+  constant.angular_velocity = -2.0;
+  const RigidSpeedBound c = collider_speed_bound(constant, 1.0, 2.0);
+  EXPECT_EQ(c.linear, 0.5);
+  EXPECT_EQ(c.angular, 2.0);
+  // An oscillation that starts at rest at a turning point (phase pi/2): its peak counts, A omega
+  // on top of the constant velocity, not the 0.1 m/s it has at t0.
+  ColliderMotion swing;
+  swing.velocity = Vec2(0.1, 0.0);
+  swing.oscillation = Oscillation{.amplitude = Vec2(0.2, 0.0), .angle = 0.5, .period = 0.2,
+                                  .phase = M_PI / 2};
+  const RigidSpeedBound s = collider_speed_bound(swing, 0.0, 1.0 / 60.0);
+  EXPECT_NEAR(collider_pose(swing, 0.0).velocity.velocity.norm(), 0.1, 1e-15);
+  EXPECT_NEAR(s.linear, 0.1 + 0.2 * 2 * M_PI / 0.2, 1e-12);
+  EXPECT_NEAR(s.angular, 0.5 * 2 * M_PI / 0.2, 1e-12);
+  const RigidSpeedBound reached = sampled(swing, 0.0, 0.2);
+  EXPECT_GE(s.linear, reached.linear);
+  EXPECT_GE(s.angular, reached.angular);
+  EXPECT_GT(reached.linear, 0.99 * s.linear);  // a period reaches the peak
+  // A path: every segment the interval overlaps, none outside it; at rest beyond the last.
+  ColliderMotion path;
+  path.path = {{0.0, Vec2(0, 0), 0.0}, {1.0, Vec2(0.1, 0), 0.0}, {1.5, Vec2(2.1, 0), 1.0},
+               {3.0, Vec2(2.1, 0), 1.0}};
+  EXPECT_NEAR(collider_speed_bound(path, 0.2, 0.9).linear, 0.1, 1e-15);
+  EXPECT_EQ(collider_speed_bound(path, 0.2, 0.9).angular, 0.0);
+  EXPECT_NEAR(collider_speed_bound(path, 0.9, 1.1).linear, 4.0, 1e-12);  // the fast one ahead
+  EXPECT_NEAR(collider_speed_bound(path, 0.9, 1.1).angular, 2.0, 1e-12);
+  EXPECT_EQ(collider_speed_bound(path, 1.5, 2.5).linear, 0.0);
+  EXPECT_EQ(collider_speed_bound(path, 3.5, 4.0).linear, 0.0);
+  for (const auto& [t0, t1] : {std::pair(0.0, 3.0), std::pair(0.95, 1.05), std::pair(1.2, 1.6)}) {
+    const RigidSpeedBound b = collider_speed_bound(path, t0, t1), r = sampled(path, t0, t1);
+    EXPECT_GE(b.linear, r.linear - 1e-12) << t0;
+    EXPECT_GE(b.angular, r.angular - 1e-12) << t0;
+  }
 }
 
 TEST(ShapeMoved, DistanceIsTheShapesDistanceAtThePulledBackPoint) {

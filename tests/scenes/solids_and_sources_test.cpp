@@ -131,6 +131,29 @@ TEST(ChannelInflow, VolumeRateIsTheConfiguredRateAndTheDrainRemovesWhatReachesIt
   EXPECT_GT(drained_particles, 1000);  // the stream reaches the drain
 }
 
+// A piston that oscillates from a turning point (phase pi/2: at rest at t = 0, A omega = 6.3 m/s
+// at its peak) in a still tank without gravity, cells of 0.02 m, CFL 1: every frame must take
+// at least the substeps that keep the peak speed within a cell per substep. Paced by its speed
+// at the substep's start alone, the first frame was one substep, in which it moved 1.3 cells.
+TEST(OscillatingCollider, EveryFrameTakesTheSubstepsItsPeakSpeedNeeds) {
+  ThreadLimit threads(2);
+  const double h = 0.02, amplitude = 0.2, period = 0.2, frame_dt = 1.0 / 60.0;
+  SceneConfig c = testing::bundled_scene(
+      "dam_break",
+      {"domain.size=[1.0, 1.0]", "domain.resolution=[50, 50]", "gravity=[0.0, 0.0]",
+       "time.fps=60", "fluid_regions=[{box: {min: [0.3, 0.0], max: [1.0, 0.6]}}]",
+       "colliders=[{box: {min: [-0.5, 0.0], max: [0.3, 1.5]}, oscillation: {amplitude: [0.2, 0.0], "
+       "period: 0.2, phase: 1.5707963267948966}}]"});
+  Simulation sim(c);
+  const double peak = amplitude * 2.0 * M_PI / period;
+  const int needed = static_cast<int>(std::ceil(frame_dt * peak / h - 1e-9));
+  ASSERT_EQ(needed, 6);
+  for (int frame = 1; frame <= 12; ++frame) {
+    const FrameReport report = sim.advance_frame();
+    EXPECT_GE(report.substeps, needed) << "frame " << frame;
+  }
+}
+
 // A piston (a wall from the floor to above the top) advancing at U = 0.2 m/s into a tank
 // 1 m wide with 0.4 m of water, open at the top: the mean surface height is A / (L - x_p(t))
 // (volume conserved). Its rise over 0.25 .. 1.25 s must match that within 5%.
