@@ -9,12 +9,19 @@
 namespace tide {
 namespace {
 
-// The length of the well-formed UTF-8 sequence at the start of `text` (Unicode 15, Table 3-7:
-// no overlong forms, no surrogates, nothing above U+10FFFF), or 0 where none starts there.
-std::size_t utf8_sequence_length(std::string_view text) {
+// The UTF-8 sequence at the start of `text` (Unicode 15, Table 3-7: no overlong forms, no
+// surrogates, nothing above U+10FFFF): its length and whether it is well formed. An ill-formed
+// one is its maximal subpart (the longest start of some well-formed sequence; at least the
+// first byte), which Unicode's "U+FFFD substitution of maximal subparts" (Sec. 3.9) replaces
+// by one U+FFFD: E2 82 cut short is one replacement, not two.
+struct Utf8Sequence {
+  std::size_t length = 1;
+  bool well_formed = true;
+};
+Utf8Sequence utf8_sequence(std::string_view text) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
   const unsigned char lead = byte(0);
-  if (lead < 0x80) return 1;
+  if (lead < 0x80) return {1, true};
   std::size_t length = 0;
   unsigned char low = 0x80, high = 0xBF;  // the second byte's range
   if (lead >= 0xC2 && lead <= 0xDF) {
@@ -28,24 +35,23 @@ std::size_t utf8_sequence_length(std::string_view text) {
     if (lead == 0xF0) low = 0x90;
     if (lead == 0xF4) high = 0x8F;
   } else {
-    return 0;
+    return {1, false};  // never a lead byte
   }
-  if (text.size() < length || byte(1) < low || byte(1) > high) return 0;
-  for (std::size_t k = 2; k < length; ++k)
-    if (byte(k) < 0x80 || byte(k) > 0xBF) return 0;
-  return length;
+  for (std::size_t k = 1; k < length; ++k) {
+    const bool fits = k < text.size() && byte(k) >= (k == 1 ? low : 0x80) &&
+                      byte(k) <= (k == 1 ? high : 0xBF);
+    if (!fits) return {k, false};
+  }
+  return {length, true};
 }
 
 }  // namespace
 
-// A JSON string literal of `text` (a scene path may hold quotes, backslashes, controls). JSON
-// text is Unicode: a byte that starts no well-formed UTF-8 sequence (a path in another
-// encoding) is written as U+FFFD, the replacement character.
 std::string json_string(std::string_view text) {
   std::string out = "\"";
   while (!text.empty()) {
     const char c = text.front();
-    const std::size_t length = utf8_sequence_length(text);
+    const Utf8Sequence sequence = utf8_sequence(text);
     if (c == '"' || c == '\\') {
       out += '\\';
       out += c;
@@ -53,12 +59,12 @@ std::string json_string(std::string_view text) {
       char escape[8];
       std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(c));
       out += escape;
-    } else if (length == 0) {
+    } else if (!sequence.well_formed) {
       out += "\\ufffd";
     } else {
-      out += text.substr(0, length);
+      out += text.substr(0, sequence.length);
     }
-    text.remove_prefix(std::max<std::size_t>(length, 1));
+    text.remove_prefix(sequence.length);
   }
   return out + "\"";
 }

@@ -594,8 +594,10 @@ Collider read_collider_entry(const Field& f, ShapeBudget& budget) {
         "required, the others 0 by default)";
     const auto keys = read_map_keys(of, {"amplitude", "angle", "period", "phase"}, expected);
     Oscillation o;
-    o.period = read_checked(required(keys, of, "period", expected),
-                            [](double v) { return v > 0.0; }, "a period > 0 [s]");
+    // A period so short that 2 pi / T overflows would make every pose NaN.
+    o.period = read_checked(
+        required(keys, of, "period", expected),
+        [](double v) { return v > 0.0 && std::isfinite(2.0 * M_PI / v); }, "a period > 0 [s]");
     if (keys.count("amplitude")) o.amplitude = read_vec2(keys.at("amplitude"));
     if (keys.count("angle")) o.angle = read_number(keys.at("angle"));
     if (keys.count("phase")) o.phase = read_number(keys.at("phase"));
@@ -964,7 +966,7 @@ std::vector<KeySpec> build_key_specs() {
                  return c.step.extrapolation_layers > 0
                             ? std::string()
                             : std::to_string(extrapolation_layers_used(0, c.time.cfl)) +
-                                  " at cfl " + format_short(c.time.cfl);
+                                  " at cfl " + format_double(c.time.cfl);
                }});
   s.push_back({"solver.surface.method", "one of: averaged, nearest", "-",
                "Liquid level set from the particles: averaged (Zhu & Bridson 2005, kernel radius "
@@ -1583,20 +1585,33 @@ void apply_override(const std::string& text, const std::string& where, YAML::Nod
 }
 
 // YAML indents with spaces only, and yaml-cpp's message for a tab there ("end of map not
-// found") does not say so: the first line up to the error's that indents with a tab, as a hint.
+// found") does not say so. It marks the tab's own line: the hint names that line when it
+// indents with a tab (before content: a tab before a comment or on a blank line is legal);
+// with no mark, the first such line in the file.
 std::string tab_indent_hint(const std::string& text, const YAML::Mark& mark) {
-  int line = 0;  // 0-based, as YAML::Mark counts
-  for (std::size_t start = 0; start <= text.size() && (mark.is_null() || line <= mark.line);
-       ++line) {
+  std::vector<std::string_view> lines;
+  for (std::size_t start = 0; start <= text.size();) {
     const std::size_t end = std::min(text.find('\n', start), text.size());
-    const std::size_t indent_end = text.find_first_not_of(' ', start);
-    const std::size_t content = text.find_first_not_of(" \t\r", start);
-    if (indent_end < end && text[indent_end] == '\t' && content < end)
-      return " (line " + std::to_string(line + 1) +
-             " indents with a tab; YAML indents with spaces only)";
+    lines.push_back(std::string_view(text).substr(start, end - start));
     start = end + 1;
   }
-  return "";
+  const auto tab_before_content = [](std::string_view line) {
+    const std::size_t indent_end = line.find_first_not_of(' ');
+    const std::size_t content = line.find_first_not_of(" \t\r");
+    return indent_end != std::string_view::npos && line[indent_end] == '\t' &&
+           content != std::string_view::npos && line[content] != '#';
+  };
+  const auto hint = [](std::size_t index) {
+    return " (line " + std::to_string(index + 1) +
+           " indents with a tab; YAML indents with spaces only)";
+  };
+  if (mark.is_null() || mark.line < 0) {
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      if (tab_before_content(lines[i])) return hint(i);
+    return "";
+  }
+  const std::size_t at = static_cast<std::size_t>(mark.line);
+  return at < lines.size() && tab_before_content(lines[at]) ? hint(at) : "";
 }
 
 }  // namespace

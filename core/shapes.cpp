@@ -73,8 +73,10 @@ bool all_collinear(const std::vector<Vec2>& v, double extent) {
 // their starting vertices (edge k runs from vertex k to the next one), or nullopt for a simple
 // polygon. A vertex repeated right after itself is one vertex (its zero-length edge is no
 // crossing). Adjacent edges meet wrongly when the second folds back along the first. The others
-// are tested pairwise among those whose x ranges overlap (edges sorted by their smallest x), so
-// the usual outline costs about n log n, not n^2.
+// are tested pairwise among those whose ranges overlap along one axis (edges sorted by their
+// smallest coordinate on it), the axis along which the edges are shorter in all: the usual
+// outline costs about n log n. Outlines long along both axes (a square spiral) still cost up to
+// n^2 (a 50,000-vertex comb took 7.8 s along the wrong axis).
 std::optional<std::pair<std::size_t, std::size_t>> first_crossing(const std::vector<Vec2>& v) {
   std::vector<std::size_t> at;  // the vertices kept, as indices into v
   for (std::size_t i = 0; i < v.size(); ++i)
@@ -89,18 +91,24 @@ std::optional<std::pair<std::size_t, std::size_t>> first_crossing(const std::vec
     if (orient(a, b, c) == 0 && (c - b).dot(a - b) > 0) return std::pair(at[k], at[(k + 1) % m]);
   }
   if (m == 3) return std::nullopt;  // every pair of edges is adjacent
-  std::vector<std::size_t> by_x(m);
-  for (std::size_t k = 0; k < m; ++k) by_x[k] = k;
-  const auto min_x = [&](std::size_t k) { return std::min(start(k).x(), end(k).x()); };
-  const auto max_x = [&](std::size_t k) { return std::max(start(k).x(), end(k).x()); };
-  std::sort(by_x.begin(), by_x.end(), [&](std::size_t i, std::size_t j) {
-    return min_x(i) < min_x(j) || (min_x(i) == min_x(j) && i < j);
+  double extent_x = 0.0, extent_y = 0.0;
+  for (std::size_t k = 0; k < m; ++k) {
+    extent_x += std::abs(end(k).x() - start(k).x());
+    extent_y += std::abs(end(k).y() - start(k).y());
+  }
+  const int axis = extent_x <= extent_y ? 0 : 1;
+  const auto low = [&](std::size_t k) { return std::min(start(k)[axis], end(k)[axis]); };
+  const auto high = [&](std::size_t k) { return std::max(start(k)[axis], end(k)[axis]); };
+  std::vector<std::size_t> by_low(m);
+  for (std::size_t k = 0; k < m; ++k) by_low[k] = k;
+  std::sort(by_low.begin(), by_low.end(), [&](std::size_t i, std::size_t j) {
+    return low(i) < low(j) || (low(i) == low(j) && i < j);
   });
   std::optional<std::pair<std::size_t, std::size_t>> first;
   for (std::size_t a = 0; a < m; ++a) {
-    const std::size_t i = by_x[a];
-    for (std::size_t b = a + 1; b < m && min_x(by_x[b]) <= max_x(i); ++b) {
-      const std::size_t j = by_x[b];
+    const std::size_t i = by_low[a];
+    for (std::size_t b = a + 1; b < m && low(by_low[b]) <= high(i); ++b) {
+      const std::size_t j = by_low[b];
       if ((i + 1) % m == j || (j + 1) % m == i) continue;  // adjacent: tested above
       if (!segments_meet(start(i), end(i), start(j), end(j))) continue;
       const std::pair pair(at[std::min(i, j)], at[std::max(i, j)]);

@@ -189,6 +189,22 @@ TEST(Checkpoint, FingerprintIgnoresOutputLengthAndThreadsOnly) {
   EXPECT_NE(scene_fingerprint(small_scene({"particles.seed=2"})), base);
 }
 
+// The comments scene.yaml adds on what an automatic 0 came to follow from the keys, and stay out
+// of the fingerprint: checkpoints written before they were added (07c02dd) resume. The hash is of
+// the resolved text without them, with the keys above left out.
+TEST(Checkpoint, FingerprintReadsTheResolvedSceneWithoutItsComments) {
+  const SceneConfig config = small_scene({"time.cfl=5"});
+  SceneConfig physics = config;
+  physics.source.clear();
+  physics.time.frames = 0;
+  physics.threads = 0;
+  physics.output = OutputConfig{};
+  const std::string with_comments = resolved_scene_yaml(physics);
+  ASSERT_NE(with_comments.find("# used: 7 at cfl 5.0"), std::string::npos) << with_comments;
+  EXPECT_EQ(scene_fingerprint(config), xxhash64(resolved_scene_yaml(physics, false)));
+  EXPECT_NE(scene_fingerprint(config), xxhash64(with_comments));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Damaged files
 

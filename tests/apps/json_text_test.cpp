@@ -1,5 +1,6 @@
 // JSON string literals and numbers against hand-written expectations: escapes, well-formed UTF-8
-// kept byte for byte, and every kind of ill-formed sequence (Unicode 15, Table 3-7) replaced.
+// kept byte for byte, and every kind of ill-formed sequence (Unicode 15, Table 3-7) replaced,
+// one U+FFFD per maximal subpart.
 #include "apps/json_text.h"
 
 #include <gtest/gtest.h>
@@ -26,21 +27,28 @@ TEST(JsonString, KeepsWellFormedUtf8ByteForByte) {
     EXPECT_EQ(json_string("x" + text + "y"), "\"x" + text + "y\"") << text;
 }
 
-TEST(JsonString, ReplacesEachByteThatStartsNoWellFormedSequence) {
+// One U+FFFD for each maximal subpart (Unicode 15, Sec. 3.9, and its Table 3-8's example).
+TEST(JsonString, ReplacesEachMaximalSubpartOfIllFormedUtf8ByOneReplacementCharacter) {
   const std::string r = "\\ufffd";
   // A lone continuation byte, bytes that never occur, a Latin-1 e-acute.
   EXPECT_EQ(json_string("a\x80z"), "\"a" + r + "z\"");
   EXPECT_EQ(json_string("\xff\xfe"), "\"" + r + r + "\"");
   EXPECT_EQ(json_string("caf\xe9.yaml"), "\"caf" + r + ".yaml\"");
-  // Overlong forms of '/' and of U+07FF and U+FFFF.
+  // Overlong forms of '/', U+07FF and U+FFFF, a surrogate (U+D800), above U+10FFFF: their second
+  // byte is out of the lead's range, so every byte is a subpart of its own.
   EXPECT_EQ(json_string("\xc0\xaf"), "\"" + r + r + "\"");
   EXPECT_EQ(json_string("\xe0\x9f\xbf"), "\"" + r + r + r + "\"");
   EXPECT_EQ(json_string("\xf0\x8f\xbf\xbf"), "\"" + r + r + r + r + "\"");
-  // A surrogate (U+D800), above U+10FFFF, a sequence cut short by the end or by ASCII.
   EXPECT_EQ(json_string("\xed\xa0\x80"), "\"" + r + r + r + "\"");
   EXPECT_EQ(json_string("\xf4\x90\x80\x80"), "\"" + r + r + r + r + "\"");
-  EXPECT_EQ(json_string("\xe2\x82"), "\"" + r + r + "\"");
-  EXPECT_EQ(json_string("\xe2\x82z\xc3\xa9"), "\"" + r + r + "z\xc3\xa9\"");
+  // A sequence cut short by the end or by another byte: one replacement for what there is.
+  EXPECT_EQ(json_string("\xe2\x82"), "\"" + r + "\"");
+  EXPECT_EQ(json_string("\xe2\x82z\xc3\xa9"), "\"" + r + "z\xc3\xa9\"");
+  EXPECT_EQ(json_string("\xf0\x9f\x98"), "\"" + r + "\"");
+  // Table 3-8: 61 F1 80 80 E1 80 C2 62 80 63 80 BF 64 reads a, FFFD, FFFD, FFFD, b, FFFD, c,
+  // FFFD, FFFD, d.
+  EXPECT_EQ(json_string("\x61\xf1\x80\x80\xe1\x80\xc2\x62\x80\x63\x80\xbf\x64"),
+            "\"a" + r + r + r + "b" + r + "c" + r + r + "d\"");
 }
 
 TEST(JsonNumber, ShortestRoundTripTextAndNullWhereNotFinite) {

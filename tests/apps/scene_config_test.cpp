@@ -428,7 +428,7 @@ TEST_F(SceneConfigTest, ResolvedYamlSaysWhatTheAutomaticValuesCameTo) {
   };
   const SceneConfig cfl5 = load_scene_config(write("time: {cfl: 5}\n"));
   const std::string yaml = resolved_scene_yaml(cfl5);
-  EXPECT_EQ(line_of(yaml, "layers"), "layers: 0  # used: 7 at cfl 5");
+  EXPECT_EQ(line_of(yaml, "layers"), "layers: 0  # used: 7 at cfl 5.0");
   EXPECT_EQ(line_of(yaml, "radius"), "radius: 0.0  # used: 1.2 for averaged");
   EXPECT_EQ(line_of(resolved_scene_yaml(cfl5, false), "layers"), "layers: 0");
   EXPECT_EQ(line_of(resolved_scene_yaml(cfl5, false), "radius"), "radius: 0.0");
@@ -516,6 +516,11 @@ TEST_F(SceneConfigTest, MalformedYaml) {
   EXPECT_NE(tabbed.find("(line 5 indents with a tab; YAML indents with spaces only)"),
             std::string::npos)
       << tabbed;
+  // A tab before a comment is legal YAML and no cause of a later error.
+  const std::string commented =
+      error_of(write("time: {frames: 5}\n\t# a comment\nfluid_regions: [\n"));
+  EXPECT_NE(commented.find("malformed YAML"), std::string::npos) << commented;
+  EXPECT_EQ(commented.find("tab"), std::string::npos) << commented;
 }
 
 TEST_F(SceneConfigTest, TopLevelMustBeAMap) {
@@ -692,6 +697,9 @@ TEST_F(SceneConfigTest, BadShapes) {
                2, "colliders[0].oscillation", "period required");
   expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5},\n"
                "     oscillation: {amplitude: [0.1, 0], period: 0}}\n",
+               3, "colliders[0].oscillation.period", "a period > 0");
+  expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5},\n"
+               "     oscillation: {amplitude: [0.1, 0], period: 1e-310}}\n",
                3, "colliders[0].oscillation.period", "a period > 0");
   expect_error("colliders:\n  - {circle: {center: [1, 1], radius: 0.5},\n"
                "     oscillation: {amplitude: [0.1, 0], period: 1, frequency: 2}}\n",

@@ -391,6 +391,24 @@ TEST(Shape, PolygonSimplicityAgreesWithABruteForceOverEveryPairOfEdges) {
   }
 }
 
+// A comb of 10,000 long horizontal teeth (40,002 vertices): simple, and refused once one tooth
+// reaches into the next. Along x nearly every pair of its edges overlaps; the check sweeps along
+// y, where they do not (along x: 5.6 s; along y: 20 ms).
+TEST(Shape, PolygonSimplicityOfACombWithTenThousandTeeth) {
+  auto comb = [](int teeth, double last_tip) {
+    std::vector<Vec2> v;
+    for (int k = 0; k < teeth; ++k) {  // tooth k spans y in [2k, 2k + 1], x from 0 to 100
+      const double y = 2.0 * k, tip = k + 1 == teeth ? last_tip : 100.0;
+      v.insert(v.end(), {{1.0, y}, {tip, y}, {tip, y + 1}, {1.0, y + 1}});
+    }
+    v.insert(v.end(), {{0.0, 2.0 * teeth - 1.0}, {0.0, 0.0}});
+    return v;
+  };
+  EXPECT_EQ(polygon_error(comb(10000, 100.0)), "");
+  // The last tooth's tip pulled back past the spine: its edges cross the spine's.
+  EXPECT_NE(polygon_error(comb(10000, -1.0)).find("not simple"), std::string::npos);
+}
+
 TEST(Shape, CombinationFactoriesRejectTooFewParts) {
   const Shape a = Shape::circle({0.0, 0.0}, 1.0);
   EXPECT_THROW(Shape::union_of({}), InputError);
