@@ -629,22 +629,24 @@ Collider read_collider_entry(const Field& f, ShapeBudget& budget) {
   // origin, the old default, swung a bar spinning in place about the corner).
   if (!x.count("rotation_center")) {
     const ColliderMotion& m = c.motion;
+    const std::string expected =
+        "rotation_center: [x, y] (m) beside it, the point the collider turns about";
     if (m.angular_velocity != 0.0)
       x.at("angular_velocity")
           .fail(
               "angular_velocity " + format_double(m.angular_velocity) + " without rotation_center",
-              "rotation_center: [x, y] (m) beside it, the point the collider turns about");
+              expected);
     if (m.oscillation && m.oscillation->angle != 0.0)
       x.at("oscillation")
           .fail("an oscillation that turns (angle " + format_double(m.oscillation->angle) +
                     " rad) without rotation_center",
-                "rotation_center: [x, y] (m) beside it, the point the collider turns about");
+                expected);
     for (std::size_t i = 0; i < m.path.size(); ++i)
       if (m.path[i].angle != 0.0)
         x.at("path").element(i).element(3).fail(
             "a path that turns (angle " + format_double(m.path[i].angle) +
                 " rad) without rotation_center",
-            "rotation_center: [x, y] (m) beside it, the point the collider turns about");
+            expected);
   }
   if (x.count("friction")) c.material.friction = read_friction(x.at("friction"));
   if (x.count("slip")) {
