@@ -78,7 +78,7 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
   const BackToBackground restore{[&] {
     fill_cells(grid, region, density, 0.0);
     parallel_for(static_cast<std::size_t>(n),
-                 [&](std::size_t row) { is_void[sys.row_cell[row]] = 1; }, 4096);
+                 [&](std::size_t row) { is_void[sys.row_cell[row]] = 1; });
     fill_faces(grid, region, displacement, 0.0);
   }};
   parallel_for(static_cast<std::size_t>(n), [&](std::size_t row) {
@@ -88,7 +88,7 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
       next_to_non_fluid =
           next_to_non_fluid || (cf.neighbor != kNoCell && sys.cell_row[cf.neighbor] < 0);
     is_void[c] = !holds_particles(c) && next_to_non_fluid;
-  }, 4096);
+  });
   // The bilinear hat's mass in each cell of the block: 3/4 in the own cell, 1/8 on each side
   // (per axis). Beyond a domain wall the clamped kernel puts the weight on the wall's own row or
   // column, as if the particles were mirrored: an outside cell counts as its mirror image.
@@ -119,7 +119,7 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
     }
     error[row] = density[c] - rest_density(c);
     interior[row] = surface ? 0 : 1;
-  }, 4096);
+  });
   // What is corrected is the error FLIP accumulates, not the particles' sampling noise. A
   // jittered sample at rest reads d - rest with a standard deviation of 0.12 in single cells
   // (4 particles per cell). Correcting that raw error moved the particles by the noise every
@@ -155,7 +155,7 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
     if (!interior[row]) corrected = std::max(corrected, 0.0);
     sys.rhs[static_cast<Index>(row)] =
         params.strength * grid.cell_volume(sys.row_cell[row]) * corrected;
-  }, 4096);
+  });
   const double interior_sum = parallel_sum(static_cast<std::size_t>(n), [&](std::size_t row) {
     return interior[row] ? density[sys.row_cell[row]] : 0.0;
   });
