@@ -148,11 +148,28 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
       }
     return sum / weight;  // weight > 0: the cell itself is a fluid cell
   };
+  // Nor is under-density read where the kernel's support, the 3 x 3 block, touches a collider
+  // (a node of the block inside one, on the MAC grid). A cell the collider cuts holds liquid in
+  // its open part only, but the rest value counts it as a whole cell, so it and its neighbours
+  // read low at rest. Correcting that packed particles against the collider, and against a
+  // moving one it took up what the solid displaced: a piston wave maker's waves came out a
+  // third too low (apps/validation/wave_maker.h). Domain walls lie on cell faces and cut
+  // nothing.
+  auto block_touches_collider = [&](Index row) {
+    if (mac == nullptr || !solids.has_colliders()) return false;
+    const CellId c = sys.row_cell[row];
+    const Index i = c % mac->nx(), j = c / mac->nx();
+    for (Index nj = std::max<Index>(j - 1, 0); nj <= std::min<Index>(j + 2, mac->ny()); ++nj)
+      for (Index ni = std::max<Index>(i - 1, 0); ni <= std::min<Index>(i + 2, mac->nx()); ++ni)
+        if (solids.collider_phi_nodes[mac->node(ni, nj)] < 0.0) return true;
+    return false;
+  };
   const double tolerance = params.noise_tolerance;
   parallel_for(static_cast<std::size_t>(n), [&](std::size_t row) {
     const double e = block_error(static_cast<Index>(row));
     double corrected = e > tolerance ? e - tolerance : (e < -tolerance ? e + tolerance : 0.0);
-    if (!interior[row]) corrected = std::max(corrected, 0.0);
+    if (corrected < 0.0 && (!interior[row] || block_touches_collider(static_cast<Index>(row))))
+      corrected = 0.0;
     sys.rhs[static_cast<Index>(row)] =
         params.strength * grid.cell_volume(sys.row_cell[row]) * corrected;
   });

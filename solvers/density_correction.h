@@ -13,8 +13,9 @@
 // is the particle density of cell c relative to the seeding density, and its rest value 1 is
 // replaced by the kernel's mass over the cells of c's 3 x 3 block that can hold liquid (not air,
 // not the particle-free band the level set's radius adds around the liquid): a pool's top layer
-// of particles is at rest at d = 7/8. Cells next to air are only ever partly filled, so there
-// only over-density (d above the rest value) is corrected; inside, both signs are. The error
+// of particles is at rest at d = 7/8. Cells next to air are only ever partly filled, and cells a
+// collider cuts are counted whole, so there (and wherever the 3 x 3 block touches a collider)
+// only over-density (d above the rest value) is corrected; elsewhere, both signs are. The error
 // is first averaged over the cell's 3 x 3 block and its first noise_tolerance (0.05) dropped:
 // only the drift is corrected, not the particles' sampling noise (which, corrected every frame,
 // stirred a resting pool without end).

@@ -42,8 +42,9 @@ double mean_density_error(const MacGrid& grid, const Particles& p, Index i0, Ind
   return sum / n;
 }
 
-DensityCorrectionStats correct(const MacGrid& grid, SimState& s) {
-  const SolidGeometry solids = build_solid_geometry(grid, {});
+DensityCorrectionStats correct(const MacGrid& grid, SimState& s,
+                               std::vector<Shape> colliders = {}) {
+  const SolidGeometry solids = build_solid_geometry(grid, std::move(colliders));
   auto solver = make_linear_solver(
       LinearSolverConfig{.name = "mic0", .tolerance = 1e-2, .max_iterations = 1000});
   DensityCorrectionParams params;  // strength 1, 4 per cell, the default surface
@@ -83,6 +84,28 @@ TEST(DensityCorrection, HalfFullTopRowOfALatticePoolDoesNotMove) {
   for (std::size_t i = 0; i < before.size(); ++i)
     moved = std::max(moved, (s.particles.position[i] - before[i]).norm());
   EXPECT_LT(moved, 1e-9 * h);
+}
+
+// A collider whose side cuts a column of cells a third of the way across: those cells hold
+// liquid in their open two thirds only, which the rest value (counting a cell that holds
+// particles as full) cannot know, so they and their neighbours read under-dense at rest. Only
+// over-density is corrected where the 3 x 3 block touches a collider, so the pool stays still.
+// (Before, particles were packed against the collider, 0.48 of a cell in one call; against a
+// piston wave maker that took up a third of the stroke, apps/validation/wave_maker.h.)
+TEST(DensityCorrection, LatticePoolBesideACollidersCutCellsDoesNotMove) {
+  const MacGrid grid(kUnit, 32, 32);
+  const double h = grid.min_cell_size();
+  const Shape wall = Shape::box(Vec2(-1.0, -1.0), Vec2(10 * h + h / 3, 2.0));
+  SimState s;
+  seed_particles(grid.domain(), grid.spacing(), {{Shape::box(Vec2(-1.0, -1.0), Vec2(2.0, 0.5))}},
+                 {wall}, {.per_cell = 4, .pattern = SeedingPattern::kLattice}, s.particles);
+  const std::vector<Vec2> before = s.particles.position;
+  const DensityCorrectionStats stats = correct(grid, s, {wall});
+  double moved = 0.0;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    moved = std::max(moved, (s.particles.position[i] - before[i]).norm());
+  EXPECT_LT(moved, 1e-9 * h);
+  EXPECT_LT(stats.max_displacement, 1e-9 * h);
 }
 
 // A jittered pool is at rest too; its density differs from cell to cell only by the sampling
