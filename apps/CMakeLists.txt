@@ -34,6 +34,7 @@ add_library(tide_app
   validation/spin_down.cpp
   validation/poisson_convergence.cpp
   validation/volume_drift.cpp
+  validation/wave_maker.cpp
 )
 target_link_libraries(tide_app PUBLIC tide_solvers PRIVATE yaml-cpp PNG::PNG)
 

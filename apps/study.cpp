@@ -21,6 +21,7 @@
 #include "apps/validation/spin_down.h"
 #include "apps/validation/taylor_green.h"
 #include "apps/validation/volume_drift.h"
+#include "apps/validation/wave_maker.h"
 #include "core/error.h"
 #include "solvers/linear_solver_registry.h"
 
@@ -253,6 +254,24 @@ std::vector<StudyCase> make_cases(const StudyOptions& o) {
                                        : q ? std::vector<double>{1e-3, 1e-6}
                                            : std::vector<double>{1e-2, 1e-3, 1e-4, 1e-6, 1e-8, 1e-10};
       sweep(c.plan, "solver_tolerance", s, tols, tol);
+    }
+    cases.push_back(std::move(c));
+  }
+  {  // 7 piston wave maker
+    StudyCase c{"wave_maker",
+                "piston wave maker; error = max relative error of the wave height against linear "
+                "theory (gauges 2-4 depths out)",
+                "cells per depth",
+                [src](const CaseSettings& s) { return validation::run_wave_maker(src, s); },
+                {},
+                ""};
+    CaseSettings base;
+    base.resolution = 25;
+    sweep(c.plan, "resolution", base, q ? std::vector<int>{15, 25} : std::vector<int>{15, 25, 50},
+          res);
+    if (!q) {
+      add_transfers(c.plan, base);
+      sweep(c.plan, "cfl", base, std::vector<double>{1, 3}, cfl);
     }
     cases.push_back(std::move(c));
   }
@@ -490,8 +509,10 @@ void write_markdown(const std::filesystem::path& file, const std::vector<StudyCa
 }  // namespace
 
 std::vector<std::string> study_case_names() {
+  // clang-format off
   return {"martin_moyce", "resting_pool", "taylor_green", "taylor_green_inviscid", "spin_down",
-          "poisson_free_surface", "poisson_solid", "volume"};
+          "poisson_free_surface", "poisson_solid", "wave_maker", "volume"};
+  // clang-format on
 }
 
 void run_study(const StudyOptions& options, std::ostream& log) {

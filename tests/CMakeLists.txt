@@ -88,6 +88,7 @@ tide_test_executable(tide_validation_tests
   validation/poisson_convergence_test.cpp
   validation/capillary_drop_test.cpp
   validation/resting_pool_volume_test.cpp
+  validation/wave_maker_test.cpp
 )
 
 # The viewer test runs `tide view` under xvfb-run only when the viewer was built.

@@ -14,27 +14,25 @@ double CaseRun::measure(const std::string& name) const {
   throw std::out_of_range("no measure '" + name + "'");
 }
 
-namespace {
-std::string number(double v) {
+std::string override_number(double v) {
   std::ostringstream s;
   s.precision(17);
   s << v;
   return s.str();
 }
-}  // namespace
 
 std::vector<std::string> settings_overrides(const CaseSettings& s) {
   std::vector<std::string> o = {
       "method.transfer=" + s.transfer,
       "solver.pressure.linear_solver=" + s.pressure_solver,
-      "solver.pressure.tolerance=" + number(s.tolerance),
-      "solver.pressure.min_surface_fraction=" + number(s.min_surface_fraction),
-      "time.cfl=" + number(s.cfl),
+      "solver.pressure.tolerance=" + override_number(s.tolerance),
+      "solver.pressure.min_surface_fraction=" + override_number(s.min_surface_fraction),
+      "time.cfl=" + override_number(s.cfl),
       "threads=" + std::to_string(s.threads),
       "particles.seeding=" + s.seeding,
       std::string("method.advection_reflection=") + (s.advection_reflection ? "true" : "false"),
   };
-  if (blends(s.transfer)) o.push_back("method.flip_ratio=" + number(s.flip_ratio));
+  if (blends(s.transfer)) o.push_back("method.flip_ratio=" + override_number(s.flip_ratio));
   o.insert(o.end(), s.extra_overrides.begin(), s.extra_overrides.end());
   return o;
 }

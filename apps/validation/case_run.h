@@ -59,6 +59,9 @@ struct CaseRun {
   double measure(const std::string& name) const;  // throws std::out_of_range if absent
 };
 
+// v with 17 significant digits (exact for a double), for a "KEY=VALUE" override.
+std::string override_number(double v);
+
 // "--set" overrides for the settings (not resolution: each case scales its own domain).
 std::vector<std::string> settings_overrides(const CaseSettings& settings);
 
