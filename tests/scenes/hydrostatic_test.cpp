@@ -18,8 +18,8 @@ struct SpeedHistory {
   long substeps = 0;
 };
 
-SpeedHistory run_pool(const std::vector<std::string>& overrides) {
-  Simulation sim(testing::bundled_scene("hydrostatic", overrides));
+SpeedHistory run_scene(const SceneConfig& config) {
+  Simulation sim(config);
   const int frames = sim.config().time.frames;
   EXPECT_EQ(frames, 240);  // 4 s at 60 fps
   SpeedHistory h;
@@ -38,6 +38,22 @@ SpeedHistory run_pool(const std::vector<std::string>& overrides) {
     }
   }
   return h;
+}
+
+SpeedHistory run_pool(const std::vector<std::string>& overrides) {
+  return run_scene(testing::bundled_scene("hydrostatic", overrides));
+}
+
+// The pool with three submerged static colliders whose outlines cut cells (none lies on the
+// grid's lines): a circle, a step from the floor and a wedge in the corner.
+SceneConfig pool_around_colliders(const std::vector<std::string>& overrides) {
+  SceneConfig config = testing::bundled_scene("hydrostatic", overrides);
+  for (Shape shape :
+       {Shape::circle(Vec2(1.0, 0.2), 0.1033), Shape::box(Vec2(0.3033, 0.0), Vec2(0.5, 0.3)),
+        Shape::polygon({Vec2(1.5, 0.0), Vec2(1.9, 0.0), Vec2(1.9, 0.35)})}) {
+    config.colliders.push_back(Collider{std::move(shape), ColliderMotion{}, BoundaryMaterial{}});
+  }
+  return config;
 }
 
 TEST(HydrostaticPool, LatticeSeededPoolStaysAtRestBelow1e4MetresPerSecond) {
@@ -64,6 +80,31 @@ TEST(HydrostaticPool, JitteredPoolStaysBelowFivePercentOfTheGravityWaveSpeedAndD
   EXPECT_LT(h.first_half_max, bound);
   EXPECT_LT(h.second_half_max, bound);
   // Not growing over the second half: its last quarter is no faster than its first.
+  EXPECT_LE(h.second_half_last_quarter_max, h.second_half_first_quarter_max);
+  testing::record_number("first_half_max_speed", h.first_half_max);
+  testing::record_number("second_half_max_speed", h.second_half_max);
+}
+
+// Static solids at rest in water at rest change nothing: the lattice pool around them stays at
+// round-off (measured 1.2e-8 m/s). It moved at 0.0146 m/s while the density correction read the
+// cells the colliders cut as under-dense and packed particles into them
+// (solvers/density_correction.cpp).
+TEST(HydrostaticPool, LatticePoolAroundSubmergedCollidersStaysAtRest) {
+  const SpeedHistory h = run_scene(pool_around_colliders({"particles.seeding=lattice"}));
+  EXPECT_LT(h.first_half_max, 1e-4);
+  EXPECT_LT(h.second_half_max, 1e-4);
+}
+
+// Jittered, the pool around the colliders moves no more than the open pool's bound and does not
+// grow. Measured: 0.0062 m/s at the most (the open pool's 0.0061); 0.0140 before the density
+// correction's change.
+TEST(HydrostaticPool, JitteredPoolAroundSubmergedCollidersStaysBelowTheOpenPoolsBound) {
+  const SceneConfig config = pool_around_colliders({});
+  const double dx = config.grid.domain.size().x() / config.grid.resolution[0];
+  const double bound = 0.05 * std::sqrt(config.step.gravity.norm() * dx);  // 0.0157 m/s
+  const SpeedHistory h = run_scene(config);
+  EXPECT_LT(h.first_half_max, bound);
+  EXPECT_LT(h.second_half_max, bound);
   EXPECT_LE(h.second_half_last_quarter_max, h.second_half_first_quarter_max);
   testing::record_number("first_half_max_speed", h.first_half_max);
   testing::record_number("second_half_max_speed", h.second_half_max);
