@@ -15,6 +15,9 @@ It reads DIR/study.csv, DIR/cases.csv and DIR/series/run_N.csv and writes into D
                                empty; removed when there is none)
   martin_moyce_curves.png      surge front and column height against T for the resolution sweep,
                                with the experiment's points
+  wave_maker_gauges.png        the wave maker's surface elevation at its three gauges against
+                               time for the resolution sweep, linear theory's crest and trough
+                               over each gauge's fit window
 Needs numpy and matplotlib (Debian: python3-matplotlib).
 """
 
@@ -331,6 +334,41 @@ def main(directory):
         fig.suptitle("Dam break, square column: Tide against Martin & Moyce (1952)")
         fig.tight_layout()
         fig.savefig(os.path.join(directory, "martin_moyce_curves.png"), dpi=110)
+        plt.close(fig)
+
+    # Wave maker: each gauge's elevation against time for the resolution sweep, with linear
+    # theory's crest and trough (about the fitted mean level) over the gauge's fit window.
+    wm = sorted([r for r in rows if r["case"] == "wave_maker" and r["sweep"] == "resolution"],
+                key=lambda r: r["resolution"])
+    if wm:
+        gauges = [("g2", 2), ("g3", 3), ("g4", 4)]
+        fig, axes = plt.subplots(len(gauges), 1, figsize=(11, 7), sharex=True)
+        for k, r in enumerate(wm):
+            s = read_series(directory, r["run"])
+            for a, (g, depths) in zip(axes, gauges):
+                if "eta_" + g not in s:
+                    continue
+                a.plot(s["eta_" + g][0], s["eta_" + g][1], color="C%d" % k, lw=0.9,
+                       label="Tide, %d cells per depth (height %.3f of theory)"
+                       % (r["resolution"], float(r["height_ratio_" + g])))
+        base = wm[-1]
+        half = float(base["height_theory"]) / 2
+        for a, (g, depths) in zip(axes, gauges):
+            t0, t1 = float(base["window_start_" + g]), float(base["window_end_" + g])
+            mean = float(base["mean_level_" + g])
+            a.axvspan(t0, t1, color="0.92", zorder=0)
+            a.hlines([mean + half, mean - half], t0, t1, colors="k", linestyles="--", lw=1,
+                     label="linear theory, crest and trough")
+            a.set_ylabel("elevation [m]")
+            a.set_title("gauge %d depths from the piston (fit window shaded)" % depths, fontsize=9)
+            a.grid(True, alpha=0.3)
+            low, high = a.get_ylim()
+            a.set_ylim(low, high + 0.6 * (high - low))  # room for the legend above the waves
+            a.legend(fontsize=7, loc="upper left", ncol=2)
+        axes[-1].set_xlabel("t [s]")
+        fig.suptitle("Piston wave maker: Tide against linear wave-maker theory")
+        fig.tight_layout()
+        fig.savefig(os.path.join(directory, "wave_maker_gauges.png"), dpi=100)
         plt.close(fig)
 
 

@@ -160,6 +160,9 @@ CaseRun run_wave_maker(const std::string& source_dir, const CaseSettings& settin
     run.measures.push_back({"second_harmonic_" + name, fit.second_amplitude / fit.amplitude});
     run.measures.push_back({"fit_residual_" + name, fit.residual_rms / fit.amplitude});
     run.measures.push_back({"window_periods_" + name, (t1 - t0) / tank.period});
+    run.measures.push_back({"window_start_" + name, t0});
+    run.measures.push_back({"window_end_" + name, t1});
+    run.measures.push_back({"mean_level_" + name, fit.mean});
     phases.push_back(fit.phase);
     run.series.push_back({"eta_" + name, t, eta[k]});
   }

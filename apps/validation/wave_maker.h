@@ -49,8 +49,11 @@ double strip_elevation(const Particles& particles, double centre, double width,
                        double particle_area, double depth);
 
 // Runs the scene; resolution = cells per depth (default 25). Measures per gauge g2, g3, g4 (2, 3
-// and 4 depths from the piston): height_ratio_gN (measured H over theory's), and
-// wavenumber_ratio (the fitted k over theory's), height_error (the error).
+// and 4 depths from the piston): height_ratio_gN (measured H over theory's),
+// second_harmonic_gN and fit_residual_gN (over the fitted amplitude), window_periods_gN,
+// window_start_gN and window_end_gN [s] (the fit's window), mean_level_gN [m] (the fitted mean
+// elevation); and wavenumber_ratio (the fitted k over theory's), height_theory [m],
+// height_error (the error). Series: eta_gN, the elevation against time.
 CaseRun run_wave_maker(const std::string& source_dir, const CaseSettings& settings);
 
 }  // namespace tide::validation
