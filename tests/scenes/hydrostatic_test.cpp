@@ -95,14 +95,16 @@ TEST(HydrostaticPool, LatticePoolAroundSubmergedCollidersStaysAtRest) {
   EXPECT_LT(h.second_half_max, 1e-4);
 }
 
-// Jittered, the pool around the colliders moves no more than the open pool's bound and does not
-// grow. Measured: 0.0062 m/s at the most (the open pool's 0.0061); 0.0140 before the density
-// correction's change.
-TEST(HydrostaticPool, JitteredPoolAroundSubmergedCollidersStaysBelowTheOpenPoolsBound) {
+// Jittered, the colliders add little to the open pool's spurious motion: its largest speed is
+// within half again the open pool's, below the open pool's bound, and does not grow. Measured:
+// 0.0062 m/s at the most, the open pool's 0.0061; 0.0140 before the density correction's change.
+TEST(HydrostaticPool, JitteredPoolAroundSubmergedCollidersMovesAboutAsMuchAsTheOpenPool) {
   const SceneConfig config = pool_around_colliders({});
   const double dx = config.grid.domain.size().x() / config.grid.resolution[0];
   const double bound = 0.05 * std::sqrt(config.step.gravity.norm() * dx);  // 0.0157 m/s
-  const SpeedHistory h = run_scene(config);
+  const SpeedHistory h = run_scene(config), open = run_pool({});
+  EXPECT_LT(std::max(h.first_half_max, h.second_half_max),
+            1.5 * std::max(open.first_half_max, open.second_half_max));
   EXPECT_LT(h.first_half_max, bound);
   EXPECT_LT(h.second_half_max, bound);
   EXPECT_LE(h.second_half_last_quarter_max, h.second_half_first_quarter_max);

@@ -120,8 +120,10 @@ std::vector<RotationRun> compare(int resolution, double revolutions) {
   return runs;
 }
 
-// CI size: 64 x 64, one revolution. Measured (2026-12-22): angular momentum PIC 0.6683, FLIP
-// 0.9737, APIC 0.9716 of the start (kinetic energy 0.4475, 0.9388, 0.9343).
+// CI size: 64 x 64, one revolution. Measured (2026-12-25): angular momentum PIC 0.6641, FLIP
+// 0.9699, APIC 0.9669 of the start (kinetic energy 0.4469, 0.9418, 0.9359). (0.6683, 0.9737,
+// 0.9716 on 2026-12-22, while the density correction packed particles into the wall's cut cells,
+// outwards, which first raised the angular momentum by up to 1%.)
 TEST(RotatingContainer, ApicKeepsItsAngularMomentumOverARevolutionAt64AndPicLosesIt) {
   const std::vector<RotationRun> runs = compare(64, 1);
   if (const char* path = std::getenv("TIDE_TRANSFER_STUDY_CSV")) write_csv(runs, path);
@@ -129,10 +131,10 @@ TEST(RotatingContainer, ApicKeepsItsAngularMomentumOverARevolutionAt64AndPicLose
   EXPECT_GE(apic, 0.95);
   EXPECT_LT(pic, 0.9);
   // The "APIC and FLIP within a few percent of the start": FLIP too. The exact flow is
-  // steady, so no scheme may gain energy (beyond the start-up rise of 1%, README), and the two
-  // low-dissipation ones keep more than 90% of it.
+  // steady, so no scheme may gain energy, and the two low-dissipation ones keep more than 90%
+  // of it.
   EXPECT_GE(runs[1].final_ratio(), 0.95) << "FLIP";
-  for (const RotationRun& r : runs) EXPECT_LE(r.final_energy_ratio(), 1.01);
+  for (const RotationRun& r : runs) EXPECT_LE(r.final_energy_ratio(), 1.0);
   EXPECT_GE(runs[1].final_energy_ratio(), 0.9) << "FLIP";
   EXPECT_GE(runs[2].final_energy_ratio(), 0.9) << "APIC";
   EXPECT_LT(runs[0].final_energy_ratio(), runs[2].final_energy_ratio()) << "PIC dissipates most";
@@ -144,8 +146,8 @@ TEST(RotatingContainer, ApicKeepsItsAngularMomentumOverARevolutionAt64AndPicLose
 // particles with their velocity and C_p, which shifts an APIC particle's affine field by the
 // displacement (README, "Resting pool and dam break"); before the fifth session's change to it
 // that turned the order (PIC 0.00155, APIC 0.00174). Measured at 64^2 over one revolution
-// (2026-12-22): without the correction PIC 0.00211, APIC 0.00130 m/s; with it (the test above)
-// PIC 0.00206, APIC 0.00142, FLIP 0.00887.
+// (2026-12-25): without the correction PIC 0.00211, APIC 0.00130 m/s; with it (the test above)
+// PIC 0.00205, APIC 0.00131, FLIP 0.00730.
 TEST(RotatingContainer, WithoutTheDensityCorrectionApicHasLessSpuriousVelocityThanPic) {
   RotationRun pic, apic;
   {
