@@ -509,10 +509,9 @@ void write_markdown(const std::filesystem::path& file, const std::vector<StudyCa
 }  // namespace
 
 std::vector<std::string> study_case_names() {
-  // clang-format off
-  return {"martin_moyce", "resting_pool", "taylor_green", "taylor_green_inviscid", "spin_down",
-          "poisson_free_surface", "poisson_solid", "wave_maker", "volume"};
-  // clang-format on
+  return {"martin_moyce",          "resting_pool", "taylor_green",
+          "taylor_green_inviscid", "spin_down",    "poisson_free_surface",
+          "poisson_solid",         "wave_maker",   "volume"};
 }
 
 void run_study(const StudyOptions& options, std::ostream& log) {

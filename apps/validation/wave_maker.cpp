@@ -13,7 +13,7 @@ namespace tide::validation {
 PistonWaveTheory piston_wave_theory(double depth, double omega, double g) {
   if (!(depth > 0.0 && omega > 0.0 && g > 0.0))
     throw std::invalid_argument("piston_wave_theory: depth, omega and g must be positive");
-  // Newton on f(k) = g k tanh(kh) - omega^2 (increasing and convex-then-linear in k), from
+  // Newton on f(k) = g k tanh(kh) - omega^2 (increasing in k), from
   // Eckart's approximation kh = y / sqrt(tanh y), y = omega^2 h / g (within 5% of the root).
   const double y = omega * omega * depth / g;
   double k = y / std::sqrt(std::tanh(y)) / depth;
@@ -142,15 +142,19 @@ CaseRun run_wave_maker(const std::string& source_dir, const CaseSettings& settin
       run);
 
   // Each gauge's window: from three periods after the wave train's front (at the group speed)
-  // has passed it to a period before the train reflected at the far wall comes back.
+  // has passed it to when anything reflected at the far wall could be back: at the long-wave
+  // speed sqrt(g h), the fastest a gravity wave runs (the start's net push of the piston, from
+  // the back of its stroke to its mean, sends such a long pulse; ending at the wave train's
+  // return, at the group speed, let it into the window and moved the heights by 5-10% from
+  // period to period).
   const double run_end = t.back();
   double worst = 0.0;
   std::vector<double> phases;
   for (std::size_t k = 0; k < distances.size(); ++k) {
     const double d = distances[k];
     const double t0 = d / theory.group_speed + 3.0 * tank.period;
-    const double t1 = std::min(
-        run_end, (2.0 * (tank.far_wall - tank.face) - d) / theory.group_speed - tank.period);
+    const double t1 =
+        std::min(run_end, (2.0 * (tank.far_wall - tank.face) - d) / std::sqrt(g * tank.depth));
     const HarmonicFit fit = fit_harmonic(t, eta[k], omega, t0, t1);
     const double height = 2.0 * fit.amplitude / strip_factor;
     const double ratio = height / height_theory;
