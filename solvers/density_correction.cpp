@@ -154,7 +154,10 @@ DensityCorrectionStats correct_particle_density(const Grid& grid, const SolidGeo
   // read low at rest. Correcting that packed particles against the collider, and against a
   // moving one it took up what the solid displaced: a piston wave maker's waves came out a
   // third too low (apps/validation/wave_maker.h). Domain walls lie on cell faces and cut
-  // nothing.
+  // nothing. What it costs: under-density within about a cell and a half of a collider is never
+  // corrected (the spin-down's error grew from 2.5% to 3.6%); weighting the rest value by each
+  // cell's open area would correct both signs there. A collider thinner than a cell that covers
+  // no node is not seen. Other grids are not checked yet (their rest value is the plain 1).
   auto block_touches_collider = [&](Index row) {
     if (mac == nullptr || !solids.has_colliders()) return false;
     const CellId c = sys.row_cell[row];
