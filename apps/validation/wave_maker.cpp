@@ -102,7 +102,8 @@ TankLayout tank_layout(const SceneConfig& c) {
 
 CaseRun run_wave_maker(const std::string& source_dir, const CaseSettings& settings) {
   const int per_depth = settings.resolution > 0 ? settings.resolution : 25;
-  // The domain is 20 depths long and (at least) 1.6 deep, in whole cells of h / per_depth.
+  // The file's domain (40 depths long, 1.6 deep) in whole cells of h / per_depth: the length
+  // rounded, the height rounded up.
   const SceneConfig file_config = case_scene(source_dir, "wave_maker", settings);
   const TankLayout tank = tank_layout(file_config);
   const double dx = tank.depth / per_depth;
