@@ -44,10 +44,8 @@ PoolSpeeds run_pool(const std::string& scheme, std::vector<std::string> override
   return s;
 }
 
-double pool_bound() {
-  const SceneConfig config = testing::bundled_scene("hydrostatic");
-  const double dx = config.grid.domain.size().x() / config.grid.resolution[0];
-  return 0.05 * std::sqrt(config.step.gravity.norm() * dx);  // 0.0157 m/s
+double pool_bound() {  // 0.0157 m/s
+  return testing::resting_pool_speed_bound(testing::bundled_scene("hydrostatic"));
 }
 
 // Measured: 0.0044 m/s in the first 2 s, 0.0016 in the last 2 (PIC 0.0039 / 0.0013, FLIP

@@ -74,8 +74,7 @@ TEST(HydrostaticPool, LatticeSeededPoolStaysAtRestBelow1e4MetresPerSecond) {
 TEST(HydrostaticPool, JitteredPoolStaysBelowFivePercentOfTheGravityWaveSpeedAndDoesNotGrow) {
   const SceneConfig config = testing::bundled_scene("hydrostatic");
   ASSERT_EQ(config.particles.pattern, SeedingPattern::kJittered);  // the default seeding
-  const double dx = config.grid.domain.size().x() / config.grid.resolution[0];
-  const double bound = 0.05 * std::sqrt(config.step.gravity.norm() * dx);  // 0.0157 m/s
+  const double bound = testing::resting_pool_speed_bound(config);  // 0.0157 m/s
   const SpeedHistory h = run_pool({});
   EXPECT_LT(h.first_half_max, bound);
   EXPECT_LT(h.second_half_max, bound);
@@ -100,8 +99,7 @@ TEST(HydrostaticPool, LatticePoolAroundSubmergedCollidersStaysAtRest) {
 // 0.0062 m/s at the most, the open pool's 0.0061; 0.0140 before the density correction's change.
 TEST(HydrostaticPool, JitteredPoolAroundSubmergedCollidersMovesAboutAsMuchAsTheOpenPool) {
   const SceneConfig config = pool_around_colliders({});
-  const double dx = config.grid.domain.size().x() / config.grid.resolution[0];
-  const double bound = 0.05 * std::sqrt(config.step.gravity.norm() * dx);  // 0.0157 m/s
+  const double bound = testing::resting_pool_speed_bound(config);  // 0.0157 m/s
   const SpeedHistory h = run_scene(config), open = run_pool({});
   EXPECT_LT(std::max(h.first_half_max, h.second_half_max),
             1.5 * std::max(open.first_half_max, open.second_half_max));
